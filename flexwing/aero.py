@@ -1,0 +1,113 @@
+r"""Quasi-steady aerodynamics of a tumbling plate (supplement, "Control wing: quasi-steady
+force model"), with flexwing's sign conventions.
+
+Frames and angles (the wing tumbles in the vertical (x, z) plane, z up)::
+
+              z                     x_hat = ( cos theta, sin theta)   chord
+              ^     z_hat           z_hat = (-sin theta, cos theta)   plate normal
+              |    \    x_hat
+              |     \  /            theta   pitch of the chord from e_x, counter-clockwise
+              |      \/ theta       thetadot > 0: counter-clockwise (leading edge turning up
+              +-----------> x                   for a wing moving towards +x: "backspin")
+
+    v = v (cos alpha x_hat + sin alpha z_hat),   alpha = atan2(v . z_hat, v . x_hat)
+    v_perp = v rotated by +90 deg = (-v_z, v_x)
+
+Forces (per wing of span L and chord W):
+
+    F_D = -(1/2) rho L W c_D(alpha) |v| v                      drag, along -v
+    F_L = -(1/2) rho L W c_L(alpha) |v| v_perp                 translational lift
+    F_R = +rho L Gamma_R v_perp,  Gamma_R = C_R W^2 thetadot / 2  rotational lift
+
+The printed rotational lift, ``F_R = -F_R v_perp/|v|``, points along ``-v_perp``: for a wing
+moving towards +x with backspin it would push the wing *down*. Kutta-Joukowski with the
+circulation the spin induces gives lift *up* (the Magnus sense), so flexwing uses the sign
+above. With ``c_L = C_L sin 2 alpha`` the translational lift of a plate pitched nose-up is up.
+
+Torques about the spanwise axis (positive counter-clockwise):
+
+    T_L = -e W F_L(alpha),     F_L(alpha) = (1/2) rho L W c_L(alpha) v^2 (signed)
+    T_D = mu rho L W^4 thetadot |thetadot|,     I thetaddot = T_L - T_D
+
+The printed torque ``e W F_L alpha/|alpha|`` leaves the sign rule open. flexwing's rule is the
+physical one: the centre of pressure lies ahead of mid-chord, so the lift torque turns the
+plate broadside to the flow (|alpha| grows towards 90 deg) whatever edge leads.
+
+Coefficient curves (``FORMS``), each pi-periodic in alpha and with maxima C_L and C_D:
+
+* ``sinusoidal``:  c_L = C_L sin 2a,  c_D = C_D0 cos^2 a + C_D sin^2 a  (the default);
+* ``normal-force``: the force is normal to the plate, c_N = C_D sin a: c_L = (C_D/2) sin 2a
+  (its maximum is tied to C_D/2, not C_L), c_D = C_D0 cos^2 a + C_D sin^2 a;
+* ``early-stall``: lift peaks at 35.3 deg, c_L = C_L sin 2a |cos a| / 0.7698, same c_D.
+
+C_D0 is the skin-friction floor at zero incidence (``Assumptions.C_D0_from_blasius``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .constants import PAPER, Paper
+
+FORMS = ("sinusoidal", "normal-force", "early-stall")
+_EARLY_STALL_PEAK = 2 * math.sin(math.atan(math.sqrt(0.5))) * math.cos(math.atan(math.sqrt(0.5))) ** 2
+
+
+def reynolds(V: float, paper: Paper = PAPER) -> float:
+    """Chord Reynolds number V W / nu."""
+    return V * paper.planform.W / paper.assumptions.nu
+
+
+def C_D0(paper: Paper = PAPER) -> float:
+    """Drag coefficient at zero incidence: laminar skin friction of both faces at V_g."""
+    if not paper.assumptions.C_D0_from_blasius:
+        return 0.0
+    mat = paper.materials
+    V_g = math.sqrt(2 * mat.rho_s * mat.g * mat.h / mat.rho)
+    return 2 * 1.328 / math.sqrt(reynolds(V_g, paper))
+
+
+def check_form(form: str) -> str:
+    if form not in FORMS:
+        raise ValueError(f"coefficient form = {form!r}; the allowed values are {FORMS}")
+    return form
+
+
+def coefficients(alpha, paper: Paper = PAPER, form: str | None = None, cd0: float | None = None):
+    """(c_L, c_D) at angle(s) of attack ``alpha`` (rad)."""
+    form = check_form(form or paper.assumptions.coefficient_form)
+    ae = paper.aero
+    cd0 = C_D0(paper) if cd0 is None else cd0
+    sa, ca = np.sin(alpha), np.cos(alpha)
+    c_D = cd0 * ca**2 + ae.C_D * sa**2
+    if form == "sinusoidal":
+        c_L = ae.C_L * 2 * sa * ca
+    elif form == "normal-force":
+        c_L = ae.C_D * sa * ca
+    else:
+        c_L = ae.C_L * 2 * sa * ca * np.abs(ca) / _EARLY_STALL_PEAK
+    return c_L, c_D
+
+
+def coefficient_function(paper: Paper = PAPER, form: str | None = None):
+    """A fast scalar ``alpha -> (c_L, c_D)`` closure for the integrators (math, not numpy)."""
+    form = check_form(form or paper.assumptions.coefficient_form)
+    C_L, C_D, cd0 = paper.aero.C_L, paper.aero.C_D, C_D0(paper)
+    sin, cos = math.sin, math.cos
+    if form == "sinusoidal":
+        def f(al):
+            s_, c_ = sin(al), cos(al)
+            return 2 * C_L * s_ * c_, cd0 * c_ * c_ + C_D * s_ * s_
+    elif form == "normal-force":
+        def f(al):
+            s_, c_ = sin(al), cos(al)
+            return C_D * s_ * c_, cd0 * c_ * c_ + C_D * s_ * s_
+    else:
+        k = 2 * C_L / _EARLY_STALL_PEAK
+
+        def f(al):
+            s_, c_ = sin(al), cos(al)
+            return k * s_ * c_ * abs(c_), cd0 * c_ * c_ + C_D * s_ * s_
+    return f

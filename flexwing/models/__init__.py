@@ -1,0 +1,1 @@
+"""Mechanical models. Each exposes ``rhs(t, y, p)`` and ``params(wing, paper)``."""

@@ -1,0 +1,366 @@
+r"""Scaling laws of the paper, derived with sympy from the assumptions it states.
+
+Each ``derive_*`` function starts from the physical statement (a force balance, a distributed
+load, a definition) and returns a :class:`Derivation`: the ordered steps as sympy equations and
+the final result. Nothing here types a result in; the printed forms the paper gives are kept
+separately in ``PRINTED`` so that the book can show both and the claims registry can compare
+them. Numbers come out only through :func:`evaluate`, which lambdifies with a
+``{Symbol: value}`` map built from :data:`flexwing.constants.PAPER`.
+
+Assumptions (as the paper states them):
+
+* velocity scale: the weight of a plate of thickness h is held by a pressure rho V^2/2 on
+  its planform, so  V_g = sqrt(2 rho_s g h / rho)  (Experimental Design);
+* bending: at the horizontal instant the pressure rho V_g^2 / 2 acts upward, uniformly over the
+  span, and weight plus inertia rho_s t (a + g) per unit area act downward, with a ~ g
+  (supplement, "Scaling analysis: spanwise non-uniform wings"); moments are taken about the
+  hinge of the flexible part;
+* buckling: the ratio of centrifugal to elastic force on a flexible part of length l spinning
+  at Omega, F_c / F_e = (rho_s h_f W l Omega^2 l) / (B / l^2); its fourth root equals the
+  free-free beam eigenvalue beta_1 l = 4.730 when Omega reaches the first bending frequency;
+* transient: (linear) a lift rho L W V_g^2 / 2 turns the path by Delta beta on a circle of
+  radius m V_g^2 / F_L at speed V_g; (angular) a lift torque W F_L spins the wing up to the
+  terminal tumbling rate Omega = 2 pi St V_g / W (supplement, chordwise scaling analysis).
+
+Sign conventions: forces and moments that bend a flexible part *upward* (cup shape) are
+positive. Units: SI throughout, checked with ``sympy.physics.units`` by :func:`units_of`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import sympy as sp
+from sympy.physics import units as u
+
+from .constants import PAPER, Paper
+
+# --- symbols, named as in the paper ---------------------------------------------------------
+rho, rho_s, g, a = sp.symbols("rho rho_s g a", positive=True)
+h, h_f, h_r, E = sp.symbols("h h_f h_r E", positive=True)
+L, W, L_f, L_r = sp.symbols("L W L_f L_r", positive=True)
+lam = sp.Symbol("lambda", positive=True)
+n = sp.Symbol("n", positive=True, integer=True)
+V, V_g, B, B_sheet = sp.symbols("V V_g B B_f", positive=True)
+s, l, Omega, m = sp.symbols("s ell Omega m", positive=True)
+St, I_star, I = sp.symbols("St I^* I", positive=True)
+beta, beta0, Delta_beta = sp.symbols("beta beta_0 Delta_beta", positive=True)
+R, F_L, tau_lin, tau_ang = sp.symbols("R F_L tau_linear tau_angular", positive=True)
+q, K, J, zeta, gamma, L_hat = sp.symbols("q K J zeta gamma Lhat", positive=True)
+
+#: The unit of every symbol, for dimensional checks.
+UNITS = {
+    rho: u.kg / u.m**3, rho_s: u.kg / u.m**3, g: u.m / u.s**2, a: u.m / u.s**2,
+    h: u.m, h_f: u.m, h_r: u.m, E: u.Pa, L: u.m, W: u.m, L_f: u.m, L_r: u.m, lam: 1, n: 1,
+    V: u.m / u.s, V_g: u.m / u.s, B: u.N * u.m**2, B_sheet: u.N * u.m**2, s: u.m, l: u.m,
+    Omega: 1 / u.s, m: u.kg, St: 1, I_star: 1, I: u.kg * u.m**2, beta: 1, beta0: 1,
+    Delta_beta: 1, R: u.m, F_L: u.N, tau_lin: u.s, tau_ang: u.s, q: u.N / u.m,
+    K: u.N * u.m, J: u.m**4, zeta: u.m, gamma: 1, L_hat: u.m,
+}
+
+
+@dataclass
+class Derivation:
+    """Steps of a derivation, as (description, sympy equation) pairs, and its result."""
+
+    title: str
+    steps: list = field(default_factory=list)
+    result: sp.Expr | None = None
+
+    def step(self, text: str, lhs, rhs):
+        self.steps.append((text, sp.Eq(lhs, rhs, evaluate=False)))
+        return rhs
+
+    def latex(self) -> str:
+        """The steps as one aligned LaTeX block (for ``display(Math(...))``)."""
+        rows = [
+            rf"&\text{{{t.replace('_', '-')}}}\\ {sp.latex(eq.lhs)} &= {sp.latex(eq.rhs)}"
+            for t, eq in self.steps
+        ]
+        return r"\begin{aligned}" + r"\\[4pt]".join(rows) + r"\end{aligned}"
+
+
+# --- velocity scale and Cauchy number ------------------------------------------------------
+def derive_velocity_scale() -> Derivation:
+    """V_g from weight = pressure rho V^2/2 times the planform."""
+    d = Derivation("Velocity scale")
+    weight = d.step("weight of the wing", sp.Symbol("m g"), rho_s * h * L * W * g)
+    lift = d.step("pressure load on the planform", sp.Symbol("F"), rho * V**2 / 2 * L * W)
+    sol = sp.solve(sp.Eq(weight, lift), V)[0]
+    d.result = d.step("balance gives", V_g, sol)
+    return d
+
+
+def velocity_scale() -> sp.Expr:
+    return derive_velocity_scale().result
+
+
+def derive_cauchy_number() -> Derivation:
+    """Cy = (pressure force on a flexible part L_f/2) x (its length)^2 / B."""
+    d = Derivation("Cauchy number")
+    ell = L_f / 2
+    force = d.step("pressure force on a flexible part of length L_f/2",
+                   sp.Symbol("F_p"), rho * V_g**2 / 2 * W * ell)
+    cy = d.step("ratio to the elastic force B / (L_f/2)^2", sp.Symbol("Cy"),
+                sp.simplify(force * ell**2 / B))
+    d.result = d.step("with one sheet bending, B = E W h_f^3/12", sp.Symbol("Cy"),
+                      sp.simplify(cy.subs(B, E * W * h_f**3 / 12)))
+    d.general = cy
+    return d
+
+
+def cauchy_number() -> sp.Expr:
+    """Cy in terms of the bending rigidity B (before substituting one sheet)."""
+    return derive_cauchy_number().general
+
+
+# --- bending direction: moment ratios --------------------------------------------------------
+def derive_moment_ratio(family: str) -> Derivation:
+    """M_aero / M_inertia about the hinge of the flexible part, at the horizontal instant.
+
+    family : "flexible_tips" (one tip of length L_f/2, about its hinge at L_r/2) or
+    "flexible_base" (one half-wing of length L/2, about midspan).
+    """
+    if family not in ("flexible_tips", "flexible_base"):
+        raise ValueError(f"family = {family!r}; the allowed values are flexible_tips, "
+                         "flexible_base")
+    d = Derivation(f"Bending moment ratio, {family}")
+    p = rho * V_g**2 / 2  # pressure
+    load = rho_s * (a + g) * W * s  # per unit thickness
+    if family == "flexible_tips":
+        span = L_f / 2
+        m_in = sp.integrate(load * h_f, (s, 0, span))
+    else:  # base sheet over the flexible part L_f/2, h_r = h_f (1 + n/lambda) outside it
+        span, half_flex = L / 2, L * (1 - lam) / 2
+        m_in = sp.integrate(load * h_f, (s, 0, half_flex)) + sp.integrate(
+            load * h_f * (1 + n / lam), (s, half_flex, span))
+    d.f_aero = sp.integrate(p * W, (s, 0, span))
+    d.f_inertia = sp.integrate(rho_s * (a + g) * W * h_f, (s, 0, span))  # tips: one sheet
+    m_aero = d.step("aerodynamic moment of the uniform pressure",
+                    sp.Symbol("M_aero"), sp.integrate(p * W * s, (s, 0, span)))
+    m_in = d.step("weight and inertia, rho_s t (a+g) per unit area",
+                  sp.Symbol("M_inertia"), sp.factor(sp.simplify(m_in)))
+    vg = velocity_scale().subs(h, (n + 1) * h_f)
+    ratio = d.step("with V_g^2 = 2 rho_s g (n+1) h_f / rho", sp.Symbol("M_aero/M_inertia"),
+                   sp.simplify((m_aero / m_in).subs(V_g, vg)))
+    d.result = sp.factor(ratio)
+    d.m_aero, d.m_inertia = m_aero, m_in
+    return d
+
+
+def moment_ratio(family: str) -> sp.Expr:
+    return derive_moment_ratio(family).result
+
+
+def printed_ratio(key: str, derived, *, a_equals_g: bool = False, **point) -> float:
+    """(printed expression) / (derived expression), simplified.
+
+    Both sides are written with V_g = sqrt(2 rho_s g (n+1) h_f / rho) and h = (n+1) h_f (and
+    a = g when ``a_equals_g``). If the ratio is a pure number it is returned; otherwise (the
+    two differ by a dimensional factor) it is evaluated at the paper's numbers and ``point``.
+    """
+    sub = {V_g: sp.sqrt(2 * rho_s * g * (n + 1) * h_f / rho)}
+    sub2 = {h: (n + 1) * h_f}
+    if a_equals_g:
+        sub2[a] = g
+    expr_p = PRINTED[key]
+    if key in PRINTED_DEGREES:
+        expr_p = expr_p.subs(Delta_beta, Delta_beta * 180 / sp.pi)
+    ratio = sp.simplify((expr_p.subs(sub).subs(sub2)) / (sp.sympify(derived).subs(sub).subs(sub2)))
+    if ratio.free_symbols:
+        return evaluate(ratio, **point)
+    return float(ratio)
+
+
+def bending_flip_ratio() -> sp.Expr:
+    """The lambda at which M_aero/M_inertia = 1 for a flexible base (with a = g)."""
+    r = moment_ratio("flexible_base").subs(a, g)
+    return sp.solve(sp.Eq(r, 1), lam)[0]
+
+
+# --- buckling -------------------------------------------------------------------------------
+def derive_buckling_number() -> Derivation:
+    """(F_centrifugal / F_elastic)^(1/4) for a flexible part of length ell."""
+    d = Derivation("Buckling number")
+    fc = d.step("centrifugal force on the part", sp.Symbol("F_c"), rho_s * h_f * W * l * Omega**2 * l)
+    fe = d.step("elastic force of a bent sheet", sp.Symbol("F_e"), E * W * h_f**3 / 12 / l**2)
+    d.result = d.step("fourth root of the ratio", sp.Symbol("N_b"),
+                      sp.simplify((fc / fe) ** sp.Rational(1, 4)))
+    return d
+
+
+def buckling_number() -> sp.Expr:
+    return derive_buckling_number().result
+
+
+def free_free_eigenvalue() -> float:
+    """First non-zero root of cos(x) cosh(x) = 1 (free-free beam), the paper's 4.73."""
+    from scipy.optimize import brentq
+
+    return brentq(lambda x: math.cos(x) * math.cosh(x) - 1.0, 4.0, 5.5, xtol=1e-14)
+
+
+def clamped_free_eigenvalue() -> float:
+    """First root of cos(x) cosh(x) = -1 (cantilever), the 1.875 of the stiffness section."""
+    from scipy.optimize import brentq
+
+    return brentq(lambda x: math.cos(x) * math.cosh(x) + 1.0, 1.0, 2.5, xtol=1e-14)
+
+
+# --- transient time scales -------------------------------------------------------------------
+def derive_tau_linear() -> Derivation:
+    """Time to turn the path by Delta beta under the lift alone."""
+    d = Derivation("Linear-momentum time scale")
+    fl = d.step("lift at the velocity scale", F_L, rho * L * W * V_g**2 / 2)
+    radius = d.step("radius of the turn, m V_g^2 / F_L", R,
+                    sp.simplify((rho_s * h * L * W) * V_g**2 / fl))
+    arc = d.step("arc length to turn by Delta beta (radians)", l, radius * Delta_beta)
+    vg = velocity_scale()
+    d.result = d.step("at constant speed V_g", tau_lin, sp.simplify((arc / V_g).subs(V_g, vg)))
+    return d
+
+
+def derive_tau_angular() -> Derivation:
+    """Time to spin up to Omega = 2 pi St V_g / W under a lift torque W F_L."""
+    d = Derivation("Angular-momentum time scale")
+    om = d.step("terminal tumbling rate from St = Omega W / (2 pi V_g)", Omega,
+                2 * sp.pi * St * V_g / W)
+    torque = d.step("lift torque with arm W", sp.Symbol("T"), W * rho * L * W * V_g**2 / 2)
+    tau = d.step("I Omega / tau = T", tau_ang, sp.simplify(I * om / torque))
+    d.result = d.step("with I = I* rho L W^4", tau_ang,
+                      sp.simplify(tau.subs(I, I_star * rho * L * W**4)))
+    return d
+
+
+def derive_transition() -> Derivation:
+    """I* at which tau_linear = tau_angular."""
+    d = Derivation("Crossover of the two time scales")
+    tl, ta = derive_tau_linear().result, derive_tau_angular().result
+    ta = ta.subs(V_g, velocity_scale())
+    sol = sp.solve(sp.Eq(tl, ta), I_star)[0]
+    d.result = d.step("tau_linear = tau_angular gives", I_star, sp.simplify(sol))
+    return d
+
+
+# --- hinge stiffness (stiffness section) ----------------------------------------------------
+def derive_hinge_stiffness() -> Derivation:
+    """K such that a hinge with a torsional spring matches a cantilever's tip deflection."""
+    d = Derivation("Equivalent hinge stiffness")
+    z_beam = d.step("cantilever under a uniform load q", zeta, q * L_hat**4 / (8 * E * J))
+    qs = d.step("torque balance on the hinged pane, K gamma = q Lhat^2/2", q,
+                2 * K * gamma / L_hat**2)
+    sol = sp.solve(sp.Eq(z_beam.subs(q, qs), L_hat * gamma), K)[0]
+    d.result = d.step("equal tip deflections, zeta = Lhat gamma (small gamma)", K, sol)
+    return d
+
+
+# --- the paper's printed forms ---------------------------------------------------------------
+PRINTED = {
+    # main text, Experimental Design
+    "V_g": sp.sqrt(2 * rho_s * g * h / rho),
+    "Cy": rho * L_f**3 * V_g**2 / (16 * B),
+    # main text, Scaling analysis
+    "tips_force_aero": rho * W * L_f * V_g**2 / 4,
+    "tips_force_inertia": g * rho_s * h_f * W * L_f,
+    "tips_ratio_main": h / (2 * h_f),
+    # supplement, spanwise scaling
+    "tips_M_aero": sp.Rational(1, 2) * rho * W * L_f**2 / 8 * V_g**2,
+    "tips_M_aero_2": rho_s * g * W * L_f**2 / 8 * (n + 1) * h_f,
+    "tips_M_inertia": rho_s * (a + g) * W * L_f**2 / 8 * h_f,
+    "tips_ratio": (n + 1) / (1 + a / g),
+    "base_M_aero": sp.Rational(1, 2) * rho * W * L / 8 * V_g**2,
+    "base_M_aero_2": rho_s * g * W * L**2 / 8 * (n + 1) * h_f,
+    "base_M_inertia": rho_s * (a + g) * L**2 / 8 * W * h_f * (1 + n * (2 - lam)),
+    "base_ratio": (n + 1) / ((1 + a / g) * (1 + n * (2 - lam))),
+    "base_flip": sp.Rational(7, 4),
+    # supplement, chordwise scaling
+    "R": 2 * (rho_s / rho) * h,
+    "tau_linear": (sp.pi * Delta_beta / 180) * sp.sqrt(rho_s / rho) * sp.sqrt(2 * h / g),
+    "tau_angular": 4 * sp.pi * St * I_star * W / V_g,
+    "transition": (Delta_beta / 360) * (rho_s / rho) * (h / W) / St,
+    "transition_main": sp.pi * rho_s * h / (8 * rho * W) / St,
+    # stiffness section
+    "K": 4 * E * J / L_hat,
+    "K_2": E * W * h**3 / (3 * L_hat),
+}
+
+#: Which printed expressions take Delta beta in degrees (the rest use radians).
+PRINTED_DEGREES = {"tau_linear", "transition"}
+
+
+# --- numbers ---------------------------------------------------------------------------------
+def symbol_values(paper: Paper = PAPER, **extra) -> dict:
+    """``{Symbol: value}`` for the paper's constants (SI; angles in radians)."""
+    mat, pl, sc = paper.materials, paper.planform, paper.scaling
+    vals = {
+        rho: mat.rho, rho_s: mat.rho_s, g: mat.g, h_f: mat.h_f, h: mat.h, n: mat.n, E: mat.E,
+        L: pl.L, W: pl.W, m: pl.m, St: sc.St, beta: sc.beta, beta0: sc.beta0,
+        Delta_beta: abs(sc.beta - sc.beta0), a: sc.a_over_g * mat.g, J: pl.W * mat.h_f**3 / 12,
+    }
+    vals[V_g] = math.sqrt(2 * mat.rho_s * mat.g * mat.h / mat.rho)
+    vals.update(extra)
+    return vals
+
+
+def evaluate(expr, paper: Paper = PAPER, **extra) -> float:
+    """Numeric value of ``expr`` with the paper's constants (and ``extra`` {Symbol: value}).
+
+    Keyword names are symbol names, e.g. ``evaluate(expr, **{"lambda": 0.5})``.
+    """
+    vals = symbol_values(paper)
+    by_name = {str(k): k for k in list(vals) + list(sp.sympify(expr).free_symbols)}
+    for k, v in extra.items():
+        vals[by_name.get(k, sp.Symbol(k))] = v
+    expr = sp.sympify(expr)
+    free = sorted(expr.free_symbols, key=str)
+    missing = [str(x) for x in free if x not in vals]
+    if missing:
+        raise ValueError(f"no value for symbol(s) {missing} in evaluate()")
+    f = sp.lambdify(free, expr, "math")
+    return float(f(*[vals[x] for x in free]))
+
+
+def evaluate_printed(key: str, paper: Paper = PAPER, **extra) -> float:
+    """A printed expression's value, with Delta beta in the unit the paper uses for it."""
+    if key in PRINTED_DEGREES:
+        sc = paper.scaling
+        extra.setdefault("Delta_beta", math.degrees(abs(sc.beta - sc.beta0)))
+    return evaluate(PRINTED[key], paper, **extra)
+
+
+def units_of(expr) -> sp.Expr:
+    """Units of ``expr`` in kg, m, s (1 when dimensionless)."""
+    expr = sp.sympify(expr)
+    sub = {k: v for k, v in UNITS.items() if k in expr.free_symbols}
+    unknown = expr.free_symbols - set(UNITS)
+    if unknown:
+        raise ValueError(f"no unit known for symbol(s) {sorted(map(str, unknown))}")
+    val = u.convert_to(expr.subs(sub), [u.kg, u.m, u.s])
+    quantities = [x for x in val.atoms(u.Quantity)]
+    if not quantities:
+        return sp.Integer(1)
+    # Drop the numerical factor: keep only the product of base units with their powers.
+    unit = sp.Integer(1)
+    for qty, power in val.as_powers_dict().items():
+        if isinstance(qty, u.Quantity):
+            unit *= qty**power
+    return unit
+
+
+def is_dimensionless(expr) -> bool:
+    return units_of(expr) == 1
+
+
+def same_units(expr, unit) -> bool:
+    """True when expr has the units of ``unit`` (a sympy.physics.units expression)."""
+    return sp.simplify(units_of(expr) / units_of_quantity(unit)) == 1
+
+
+def units_of_quantity(unit) -> sp.Expr:
+    val = u.convert_to(sp.sympify(unit), [u.kg, u.m, u.s])
+    out = sp.Integer(1)
+    for qty, power in val.as_powers_dict().items():
+        if isinstance(qty, u.Quantity):
+            out *= qty**power
+    return out

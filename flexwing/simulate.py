@@ -1,0 +1,211 @@
+"""Integrate a model from release until the wing has fallen the release height H.
+
+The integrator is LSODA (``scipy.integrate.odeint``), advanced in chunks on a fixed output grid
+of step ``dt_out``; the landing z = -H is located between two grid points by a cubic Hermite
+interpolant of z (which uses v_z), then the state at landing is integrated exactly. The result is
+a :class:`Flight`: a pandas DataFrame with SI columns and the landing data.
+
+Release height. The paper does not state H. ``release_height`` infers it from the four
+(descent angle, range) pairs quoted in "Flight performance". A wing that glides at its terminal
+angle beta covers x = H_glide / tan(beta), so each pair gives a glide height
+H_glide = x tan(beta); the four agree to 4 % (0.90-0.93 m) and flexwing takes their mean. But a
+wing released edge-on first drops almost freely before it tumbles: in the model, the control's
+terminal glide line meets x = 0 at a depth d below the release point. The release height is
+H = H_glide + d (``correct_transient=True``, the default); H_glide alone is available for
+comparison. This is the only place H is set.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+from scipy.integrate import ODEintWarning, odeint
+from scipy.optimize import brentq
+
+from . import claims
+from .constants import PAPER, Paper
+from .designs import Wing, check_positive
+from .models import rigid
+
+#: The claims that hold the quoted (beta, range) pairs used to infer H.
+H_SOURCES = (
+    ("flight.control.beta", "flight.control.range"),
+    ("flight.tips075.beta", "flight.tips075.range"),
+    ("flight.widest_tips.beta", "flight.widest_tips.range"),
+    ("flight.widest_base.beta", "flight.widest_base.range"),
+)
+
+#: Default accuracy: range converged to better than 1 mm (see tests/test_rigid.py).
+RTOL, ATOL = 1e-8, 1e-10
+DT_OUT = 1e-3  # s, output grid
+SPEED_LIMIT = 100.0  # m/s; a wing beyond this has left the physical range
+RATE_LIMIT = 1.0e4  # rad/s
+
+
+class IntegrationError(RuntimeError):
+    """The integration failed or left the physical range; says when and in what state."""
+
+
+def release_height_estimates() -> dict[str, float]:
+    """H = x tan(beta) (m) for each quoted (beta, range) pair."""
+    out = {}
+    for b_id, x_id in H_SOURCES:
+        beta, x = claims.quoted(b_id), claims.quoted(x_id)
+        out[b_id.rsplit(".", 1)[0]] = x * math.tan(math.radians(beta))
+    return out
+
+
+def glide_height() -> float:
+    """H_glide (m): the mean of :func:`release_height_estimates`."""
+    est = release_height_estimates()
+    return sum(est.values()) / len(est)
+
+
+@functools.cache
+def transient_drop() -> float:
+    """d (m): depth at x = 0 of the control's terminal glide line, from the rigid model."""
+    from .designs import control
+    from .metrics import terminal
+
+    wing = control()
+    f = fly(wing, H=6.0)
+    return -terminal(f.df, wing.W, wing.V_g)["glide_intercept"]
+
+
+def release_height(correct_transient: bool = True) -> float:
+    """Release height H (m) = H_glide + d (or H_glide alone); see the module docstring."""
+    return glide_height() + (transient_drop() if correct_transient else 0.0)
+
+
+@dataclass
+class Flight:
+    """One simulated flight."""
+
+    wing: Wing
+    df: pd.DataFrame
+    H: float
+    landed: bool
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def range(self) -> float:
+        """Horizontal distance at landing (m)."""
+        return float(self.df["x"].iloc[-1])
+
+    @property
+    def duration(self) -> float:
+        return float(self.df["t"].iloc[-1])
+
+
+def _check_state(t, y, where):
+    if not np.all(np.isfinite(y)):
+        raise IntegrationError(f"non-finite state at t = {t:.6g} s {where}: {_fmt(y)}")
+    if math.hypot(y[2], y[3]) > SPEED_LIMIT or abs(y[5]) > RATE_LIMIT:
+        raise IntegrationError(
+            f"state left the physical range (|v| <= {SPEED_LIMIT} m/s, |thetadot| <= "
+            f"{RATE_LIMIT} rad/s) at t = {t:.6g} s {where}: {_fmt(y)}")
+
+
+def _fmt(y):
+    return "[" + ", ".join(f"{v:.6g}" for v in np.asarray(y).ravel()) + "]"
+
+
+def _odeint(f, y0, ts, p, rtol, atol):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ODEintWarning)
+        try:
+            ys, info = odeint(f, y0, ts, args=(p,), tfirst=True, rtol=rtol, atol=atol,
+                              full_output=True, mxstep=200000)
+        except ODEintWarning as exc:
+            raise IntegrationError(f"LSODA failed between t = {ts[0]:.6g} s and "
+                                   f"{ts[-1]:.6g} s from state {_fmt(y0)}: {exc}") from None
+    if info["message"] != "Integration successful.":
+        raise IntegrationError(f"LSODA failed after t = {ts[0]:.6g} s, state {_fmt(y0)}: "
+                               f"{info['message']}")
+    return ys
+
+
+def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=ATOL, dt_out=DT_OUT, chunk=1.0,
+              z_index=1, vz_index=3, check=_check_state):
+    """Integrate ``rhs`` from ``y0`` until ``y[z_index] = -H``; returns (t, Y, landed)."""
+    check_positive("H", H)
+    check_positive("t_max", t_max)
+    check_positive("rtol", rtol)
+    check_positive("atol", atol)
+    check_positive("dt_out", dt_out)
+    n_chunk = max(2, int(round(chunk / dt_out)))
+    ts_all, ys_all = [np.array([0.0])], [np.asarray(y0, float)[None, :]]
+    t0, y = 0.0, np.asarray(y0, float)
+    while t0 < t_max - 1e-12:
+        ts = t0 + dt_out * np.arange(n_chunk + 1)
+        ys = _odeint(rhs, y, ts, p, rtol, atol)
+        for k in range(1, len(ts)):
+            check(ts[k], ys[k], f"(integrating from t = {ts[k - 1]:.6g} s)")
+        below = np.nonzero(ys[1:, z_index] <= -H)[0]
+        if below.size:
+            k = below[0] + 1
+            t_land = _landing_time(rhs, ts[k - 1], ts[k], ys[k - 1], ys[k], p, H, z_index,
+                                   vz_index)
+            y_land = _odeint(rhs, ys[k - 1], [ts[k - 1], t_land], p, rtol, atol)[-1]
+            ts_all.append(np.append(ts[1:k], t_land))
+            ys_all.append(np.vstack([ys[1:k], y_land]))
+            return np.concatenate(ts_all), np.vstack(ys_all), True
+        ts_all.append(ts[1:])
+        ys_all.append(ys[1:])
+        t0, y = ts[-1], ys[-1]
+    return np.concatenate(ts_all), np.vstack(ys_all), False
+
+
+def _landing_time(rhs, t0, t1, y0, y1, p, H, zi, vi):
+    """Root of the cubic Hermite interpolant of z + H between two grid points."""
+    dt = t1 - t0
+    z0, z1 = y0[zi] + H, y1[zi] + H
+    d0, d1 = y0[vi] * dt, y1[vi] * dt
+
+    def z(s):
+        h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
+        h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+        return h00 * z0 + h10 * d0 + h01 * z1 + h11 * d1
+
+    if z0 <= 0:
+        return t0
+    return t0 + dt * brentq(z, 0.0, 1.0, xtol=1e-14)
+
+
+def frame(t, Y, p, model=rigid) -> pd.DataFrame:
+    """The DataFrame of a rigid-model flight: state, alpha, speed and accelerations."""
+    df = pd.DataFrame(Y, columns=list(model.STATE))
+    df.insert(0, "t", t)
+    th, vx, vz = df["theta"].to_numpy(), df["vx"].to_numpy(), df["vz"].to_numpy()
+    df["alpha"] = np.arctan2(-vx * np.sin(th) + vz * np.cos(th), vx * np.cos(th) + vz * np.sin(th))
+    df["speed"] = np.hypot(vx, vz)
+    acc = np.array([model.rhs(ti, yi, p)[2:4] for ti, yi in zip(t, Y, strict=True)])
+    df["ax"], df["az"] = acc[:, 0], acc[:, 1]
+    df["acceleration"] = np.hypot(acc[:, 0], acc[:, 1])
+    return df
+
+
+def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form: str | None = None,
+        I: float | None = None, rtol: float = RTOL, atol: float = ATOL, dt_out: float = DT_OUT,
+        t_max: float = 30.0, require_landing: bool = True) -> Flight:
+    """Fly ``wing`` with the rigid model from release until it has fallen ``H``.
+
+    ``H`` defaults to :func:`release_height`; ``paper`` to the wing's constants; ``form`` to
+    ``Assumptions.coefficient_form``; ``I`` overrides the wing's moment of inertia.
+    """
+    paper = paper or wing.paper
+    H = release_height() if H is None else check_positive("H", H)
+    p = rigid.params(wing, paper, form, I)
+    t, Y, landed = integrate(rigid.rhs, rigid.initial_state(paper), p, H=H, t_max=t_max,
+                             rtol=rtol, atol=atol, dt_out=dt_out)
+    if require_landing and not landed:
+        raise IntegrationError(f"{wing.name} had not fallen H = {H:.4g} m by t_max = {t_max} s; "
+                               f"state at t = {t[-1]:.6g} s: {_fmt(Y[-1])}")
+    return Flight(wing, frame(t, Y, p), H, landed,
+                  {"model": "rigid", "form": form or paper.assumptions.coefficient_form,
+                   "I": p[1], "rtol": rtol, "atol": atol})

@@ -1,0 +1,110 @@
+"""Cached, named computations that several chapters and the claims registry share.
+
+A chapter or claim that needs "the control wing's terminal state" calls it here, so it is
+computed once per process and the same number appears everywhere.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+from . import designs, metrics, scaling, simulate
+from .constants import PAPER, Paper
+
+LONG_FALL = 6.0  # m: a fall long enough for about 40 half-turns, to read terminal values
+
+
+@functools.cache
+def control_flight(form: str | None = None, paper: Paper = PAPER) -> simulate.Flight:
+    """The control wing released from the inferred height H."""
+    return simulate.fly(designs.control(paper), form=form, paper=paper)
+
+
+@functools.cache
+def long_flight(family: str = "control", ratio: float = 1.0, form: str | None = None,
+                paper: Paper = PAPER) -> simulate.Flight:
+    """A long fall of one design (rigid model), for terminal values and transients."""
+    wing = designs.Wing(family, ratio, paper)
+    return simulate.fly(wing, H=LONG_FALL, form=form, paper=paper)
+
+
+@functools.cache
+def terminal(family: str = "control", ratio: float = 1.0, form: str | None = None,
+             paper: Paper = PAPER) -> dict:
+    """Terminal beta (deg), V, Omega, St of a design under the rigid model."""
+    f = long_flight(family, ratio, form, paper)
+    return metrics.terminal(f.df, f.wing.W, f.wing.V_g)
+
+
+def control_peak_acceleration_over_g(paper: Paper = PAPER) -> float:
+    """Largest |dv/dt| of the control wing's flight, in units of g."""
+    return float(control_flight(paper=paper).df["acceleration"].max() / paper.materials.g)
+
+
+def spanwise_I_star_spread(ratios=None) -> float:
+    """(max - min) / mean of I/(rho L W^4) over both spanwise families."""
+    ratios = ratios or [i / 40 for i in range(1, 41)]
+    vals = [designs.FACTORIES[f](r).I_star for f in designs.SPANWISE for r in ratios]
+    return (max(vals) - min(vals)) / (sum(vals) / len(vals))
+
+
+def chordwise_I_range(ratio_min: float = 0.05) -> float:
+    """I(thick edges) / I(thick middle) at the smallest W_r/W considered."""
+    return designs.thick_edges(ratio_min).I / designs.thick_middle(ratio_min).I
+
+
+def moment_ratio(family: str, lam: float, paper: Paper = PAPER) -> float:
+    """M_aero/M_inertia of the scaling analysis at lambda = L_r/L (a = g)."""
+    expr = scaling.moment_ratio(family)
+    return scaling.evaluate(expr, paper, **{"lambda": lam})
+
+
+def moment_ratio_extreme(family: str, which: str) -> float:
+    """min or max of M_aero/M_inertia over lambda in (0, 1]."""
+    vals = [moment_ratio(family, i / 200) for i in range(1, 201)]
+    return min(vals) if which == "min" else max(vals)
+
+
+def buckling_numbers(Omega: float | None = None, ratios=None, paper: Paper = PAPER) -> list:
+    """(F_c/F_e)^(1/4) for every flexible part of the spanwise families (rows of dicts)."""
+    Omega = paper.scaling.Omega_max if Omega is None else Omega
+    ratios = ratios or designs.TABLE1_SPANWISE_RATIOS
+    expr = scaling.buckling_number()
+    rows = []
+    for fam in designs.SPANWISE:
+        for r in ratios:
+            w = designs.FACTORIES[fam](r)
+            if w.L_hat > 0:
+                rows.append({"family": fam, "ratio": r, "L_hat": w.L_hat,
+                             "N_b": scaling.evaluate(expr, paper, Omega=Omega, ell=w.L_hat)})
+    return rows
+
+
+def max_buckling_number(Omega: float | None = None) -> float:
+    return max(r["N_b"] for r in buckling_numbers(Omega, [i / 20 for i in range(1, 20)]))
+
+
+def printed_over_derived(key: str, derived, paper: Paper = PAPER, **extra) -> float:
+    """Ratio (printed expression) / (derived expression) at the paper's numbers."""
+    return scaling.evaluate_printed(key, paper, **extra) / scaling.evaluate(derived, paper, **extra)
+
+
+def release_height_spread() -> float:
+    """(max - min) / mean of the four H_glide estimates."""
+    est = list(simulate.release_height_estimates().values())
+    return (max(est) - min(est)) / (sum(est) / len(est))
+
+
+def degrees(x: float) -> float:
+    return math.degrees(x)
+
+
+def K_table_ratio(family: str) -> float:
+    """Model-table K over the derived 4 E J / L_hat, with L_hat of ``family``."""
+    K_derived = scaling.derive_hinge_stiffness().result
+    L_hat = scaling.L_f / 2 if family == "flexible_tips" else scaling.L_f
+    table = {"flexible_tips": 8, "flexible_base": 4}[family] * scaling.E * scaling.J / scaling.L_f
+    import sympy as sp
+
+    return float(sp.simplify(table / K_derived.subs(scaling.L_hat, L_hat)))
