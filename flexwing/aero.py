@@ -52,7 +52,8 @@ import numpy as np
 from .constants import PAPER, Paper
 
 FORMS = ("sinusoidal", "normal-force", "early-stall")
-_EARLY_STALL_PEAK = 2 * math.sin(math.atan(math.sqrt(0.5))) * math.cos(math.atan(math.sqrt(0.5))) ** 2
+_A_PEAK = math.atan(math.sqrt(0.5))  # 35.26 deg: maximum of sin 2a |cos a|
+_EARLY_STALL_PEAK = 2 * math.sin(_A_PEAK) * math.cos(_A_PEAK) ** 2
 
 
 def reynolds(V: float, paper: Paper = PAPER) -> float:
@@ -62,9 +63,9 @@ def reynolds(V: float, paper: Paper = PAPER) -> float:
 
 def C_D0(paper: Paper = PAPER) -> float:
     """Drag coefficient at zero incidence: laminar skin friction of both faces at V_g."""
-    if not paper.assumptions.C_D0_from_blasius:
-        return 0.0
     mat = paper.materials
+    if not paper.assumptions.C_D0_from_blasius or mat.rho == 0:
+        return 0.0  # no air, no skin friction
     V_g = math.sqrt(2 * mat.rho_s * mat.g * mat.h / mat.rho)
     return 2 * 1.328 / math.sqrt(reynolds(V_g, paper))
 

@@ -73,8 +73,8 @@ def terminal(df: pd.DataFrame, W: float, V_g: float, n_last: int = 6) -> dict:
         "Omega": Omega,
         "St": Omega * W / (2 * math.pi * V_g),
         "beta_spread": float(last["beta"].max() - last["beta"].min()),
-        "glide_intercept": float(last["z1"].iloc[-1]
-                                 + last["x1"].iloc[-1] * math.tan(math.radians(last["beta"].mean()))),
+        "glide_intercept": float(last["z1"].iloc[-1] + last["x1"].iloc[-1]
+                                 * math.tan(math.radians(last["beta"].mean()))),
     }
 
 

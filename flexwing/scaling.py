@@ -28,6 +28,7 @@ positive. Units: SI throughout, checked with ``sympy.physics.units`` by :func:`u
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -82,6 +83,7 @@ class Derivation:
 
 
 # --- velocity scale and Cauchy number ------------------------------------------------------
+@functools.cache
 def derive_velocity_scale() -> Derivation:
     """V_g from weight = pressure rho V^2/2 times the planform."""
     d = Derivation("Velocity scale")
@@ -96,6 +98,7 @@ def velocity_scale() -> sp.Expr:
     return derive_velocity_scale().result
 
 
+@functools.cache
 def derive_cauchy_number() -> Derivation:
     """Cy = (pressure force on a flexible part L_f/2) x (its length)^2 / B."""
     d = Derivation("Cauchy number")
@@ -116,6 +119,7 @@ def cauchy_number() -> sp.Expr:
 
 
 # --- bending direction: moment ratios --------------------------------------------------------
+@functools.cache
 def derive_moment_ratio(family: str) -> Derivation:
     """M_aero / M_inertia about the hinge of the flexible part, at the horizontal instant.
 
@@ -180,10 +184,12 @@ def bending_flip_ratio() -> sp.Expr:
 
 
 # --- buckling -------------------------------------------------------------------------------
+@functools.cache
 def derive_buckling_number() -> Derivation:
     """(F_centrifugal / F_elastic)^(1/4) for a flexible part of length ell."""
     d = Derivation("Buckling number")
-    fc = d.step("centrifugal force on the part", sp.Symbol("F_c"), rho_s * h_f * W * l * Omega**2 * l)
+    fc = d.step("centrifugal force on the part", sp.Symbol("F_c"),
+                rho_s * h_f * W * l * Omega**2 * l)
     fe = d.step("elastic force of a bent sheet", sp.Symbol("F_e"), E * W * h_f**3 / 12 / l**2)
     d.result = d.step("fourth root of the ratio", sp.Symbol("N_b"),
                       sp.simplify((fc / fe) ** sp.Rational(1, 4)))
@@ -209,6 +215,7 @@ def clamped_free_eigenvalue() -> float:
 
 
 # --- transient time scales -------------------------------------------------------------------
+@functools.cache
 def derive_tau_linear() -> Derivation:
     """Time to turn the path by Delta beta under the lift alone."""
     d = Derivation("Linear-momentum time scale")
@@ -221,6 +228,7 @@ def derive_tau_linear() -> Derivation:
     return d
 
 
+@functools.cache
 def derive_tau_angular() -> Derivation:
     """Time to spin up to Omega = 2 pi St V_g / W under a lift torque W F_L."""
     d = Derivation("Angular-momentum time scale")
@@ -233,6 +241,7 @@ def derive_tau_angular() -> Derivation:
     return d
 
 
+@functools.cache
 def derive_transition() -> Derivation:
     """I* at which tau_linear = tau_angular."""
     d = Derivation("Crossover of the two time scales")
@@ -244,6 +253,7 @@ def derive_transition() -> Derivation:
 
 
 # --- hinge stiffness (stiffness section) ----------------------------------------------------
+@functools.cache
 def derive_hinge_stiffness() -> Derivation:
     """K such that a hinge with a torsional spring matches a cantilever's tip deflection."""
     d = Derivation("Equivalent hinge stiffness")
@@ -312,13 +322,17 @@ def evaluate(expr, paper: Paper = PAPER, **extra) -> float:
     by_name = {str(k): k for k in list(vals) + list(sp.sympify(expr).free_symbols)}
     for k, v in extra.items():
         vals[by_name.get(k, sp.Symbol(k))] = v
-    expr = sp.sympify(expr)
-    free = sorted(expr.free_symbols, key=str)
+    free, f = _compiled(sp.sympify(expr))
     missing = [str(x) for x in free if x not in vals]
     if missing:
         raise ValueError(f"no value for symbol(s) {missing} in evaluate()")
-    f = sp.lambdify(free, expr, "math")
     return float(f(*[vals[x] for x in free]))
+
+
+@functools.cache
+def _compiled(expr):
+    free = tuple(sorted(expr.free_symbols, key=str))
+    return free, sp.lambdify(free, expr, "math")
 
 
 def evaluate_printed(key: str, paper: Paper = PAPER, **extra) -> float:

@@ -28,7 +28,7 @@ from scipy.integrate import ODEintWarning, odeint
 from scipy.optimize import brentq
 
 from . import claims
-from .constants import PAPER, Paper
+from .constants import Paper
 from .designs import Wing, check_positive
 from .models import rigid
 
@@ -102,13 +102,18 @@ class Flight:
         return float(self.df["t"].iloc[-1])
 
 
-def _check_state(t, y, where):
-    if not np.all(np.isfinite(y)):
-        raise IntegrationError(f"non-finite state at t = {t:.6g} s {where}: {_fmt(y)}")
-    if math.hypot(y[2], y[3]) > SPEED_LIMIT or abs(y[5]) > RATE_LIMIT:
-        raise IntegrationError(
-            f"state left the physical range (|v| <= {SPEED_LIMIT} m/s, |thetadot| <= "
-            f"{RATE_LIMIT} rad/s) at t = {t:.6g} s {where}: {_fmt(y)}")
+def _check_state(ts, ys, t0):
+    """Raise IntegrationError at the first output row that is non-finite or unphysical."""
+    bad_nan = ~np.all(np.isfinite(ys), axis=1)
+    bad_range = (np.hypot(ys[:, 2], ys[:, 3]) > SPEED_LIMIT) | (np.abs(ys[:, 5]) > RATE_LIMIT)
+    bad = np.nonzero(bad_nan | bad_range)[0]
+    if bad.size:
+        k = bad[0]
+        what = ("non-finite state" if bad_nan[k] else
+                f"state left the physical range (|v| <= {SPEED_LIMIT} m/s, |thetadot| <= "
+                f"{RATE_LIMIT} rad/s)")
+        raise IntegrationError(f"{what} at t = {ts[k]:.6g} s (integrating from t = {t0:.6g} s):"
+                               f" {_fmt(ys[k])}")
 
 
 def _fmt(y):
@@ -144,8 +149,7 @@ def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=ATOL, dt_out=DT_OUT,
     while t0 < t_max - 1e-12:
         ts = t0 + dt_out * np.arange(n_chunk + 1)
         ys = _odeint(rhs, y, ts, p, rtol, atol)
-        for k in range(1, len(ts)):
-            check(ts[k], ys[k], f"(integrating from t = {ts[k - 1]:.6g} s)")
+        check(ts, ys, t0)
         below = np.nonzero(ys[1:, z_index] <= -H)[0]
         if below.size:
             k = below[0] + 1

@@ -108,3 +108,51 @@ def K_table_ratio(family: str) -> float:
     import sympy as sp
 
     return float(sp.simplify(table / K_derived.subs(scaling.L_hat, L_hat)))
+
+
+def rigid_summary(paper: Paper = PAPER, form: str | None = None) -> dict:
+    """Terminal beta, V, Omega, St, range and peak acceleration of the control wing."""
+    term = terminal("control", 1.0, form, paper)
+    f = control_flight(form, paper)
+    return {**{k: term[k] for k in ("beta", "V", "Omega", "St")}, "range": f.range,
+            "peak_acceleration_over_g": float(f.df["acceleration"].max() / paper.materials.g)}
+
+
+SENSITIVITY_PARAMETERS = ("C_L", "C_R", "C_D", "e", "mu")
+
+
+@functools.cache
+def sensitivity(change: float = 0.2):
+    """beta, V, Omega, range of the control wing with each parameter changed by +-change."""
+    import pandas as pd
+
+    rows = [{"parameter": "baseline", "change": 0.0, **rigid_summary()}]
+    for name in SENSITIVITY_PARAMETERS:
+        for sign in (-1, 1):
+            value = getattr(PAPER.aero, name) * (1 + sign * change)
+            rows.append({"parameter": name, "change": sign * change,
+                         **rigid_summary(PAPER.with_aero(**{name: value}))})
+    return pd.DataFrame(rows)
+
+
+@functools.cache
+def coefficient_form_comparison():
+    """rigid_summary for each coefficient form."""
+    import pandas as pd
+
+    from .aero import FORMS
+
+    return pd.DataFrame([{"form": f, **rigid_summary(form=f)} for f in FORMS])
+
+
+def convergence_of_range(rtols=(1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)):
+    """Control-wing range at several tolerances (atol = rtol / 100)."""
+    import pandas as pd
+
+    wing = designs.control()
+    H = simulate.release_height()
+    rows = [{"rtol": r, "range": simulate.fly(wing, H=H, rtol=r, atol=r / 100).range}
+            for r in rtols]
+    df = pd.DataFrame(rows)
+    df["change from tightest (mm)"] = (df["range"] - df["range"].iloc[-1]) * 1e3
+    return df

@@ -1,0 +1,55 @@
+# Jupyter Book 1 configuration. Strict: `make book` passes -W -n --keep-going, so any warning,
+# broken reference or failing cell fails the build.
+title: "flexwing: non-uniformly flexible tumbling wings, rebuilt"
+author: the flexwing developers
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [_build, "**.ipynb_checkpoints", README.md]
+
+execute:
+  execute_notebooks: cache
+  timeout: 900
+  allow_errors: false
+  stderr_output: show
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - dollarmath
+    - deflist
+    - substitution
+  myst_dmath_double_inline: true
+
+bibtex_bibfiles:
+  - references.bib
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_download_button: true
+  home_page_in_navbar: true
+
+latex:
+  latex_documents:
+    targetname: flexwing.tex
+
+sphinx:
+  extra_extensions:
+    - sphinx-mathjax-offline
+  config:
+    nb_execution_raise_on_error: true
+    nb_execution_show_tb: true
+    nb_merge_streams: true
+    nb_render_markdown_format: myst
+    numfig: true
+    math_numfig: true
+    math_eqref_format: "Eq. {number}"
+    bibtex_reference_style: author_year
+    html_show_sphinx: false
+    html_theme_options:
+      use_download_button: true
+      repository_url: ""
+    myst_heading_anchors: 3

@@ -1,0 +1,14 @@
+format: jb-book
+root: intro
+parts:
+  - caption: Foundations
+    chapters:
+      - file: designs
+      - file: scaling
+  - caption: Models
+    chapters:
+      - file: rigid
+  - caption: Reference
+    chapters:
+      - file: notes
+      - file: references

@@ -1,0 +1,139 @@
+"""Scaling laws: each derivation against an independent check and its units."""
+
+import math
+
+import pytest
+import sympy as sp
+from scipy.integrate import quad
+from sympy.physics import units as u
+
+from flexwing import claims, designs
+from flexwing import scaling as S
+from flexwing.constants import PAPER
+
+
+def test_velocity_scale_balances_weight():
+    V = S.evaluate(S.velocity_scale())
+    mat, pl = PAPER.materials, PAPER.planform
+    weight = mat.rho_s * mat.h * pl.L * pl.W * mat.g
+    assert 0.5 * mat.rho * V**2 * pl.L * pl.W == pytest.approx(weight)
+    assert V == pytest.approx(designs.control().V_g)
+
+
+@pytest.mark.parametrize("expr, unit", [
+    (lambda: S.velocity_scale(), u.m / u.s),
+    (lambda: S.cauchy_number(), 1),
+    (lambda: S.derive_cauchy_number().result, 1),
+    (lambda: S.moment_ratio("flexible_tips"), 1),
+    (lambda: S.moment_ratio("flexible_base"), 1),
+    (lambda: S.derive_moment_ratio("flexible_base").m_aero, u.N * u.m),
+    (lambda: S.derive_moment_ratio("flexible_base").m_inertia, u.N * u.m),
+    (lambda: S.buckling_number(), 1),
+    (lambda: S.derive_tau_linear().result, u.s),
+    (lambda: S.derive_tau_angular().result, u.s),
+    (lambda: S.derive_transition().result, 1),
+    (lambda: S.derive_hinge_stiffness().result, u.N * u.m),
+])
+def test_derived_units(expr, unit):
+    assert S.same_units(expr(), unit)
+
+
+def test_units_check_can_fail():
+    """The printed Cy and base M_aero are caught with the wrong units."""
+    assert S.units_of(S.PRINTED["Cy"]) == 1 / u.m
+    assert not S.same_units(S.PRINTED["base_M_aero"], u.N * u.m)
+    assert not S.is_dimensionless(S.velocity_scale())
+
+
+@pytest.mark.parametrize("family", ["flexible_tips", "flexible_base"])
+@pytest.mark.parametrize("lam", [0.1, 0.5, 0.9])
+def test_moments_by_quadrature(family, lam):
+    """The symbolic moments equal a numerical integral of the loads (no sympy)."""
+    mat, pl = PAPER.materials, PAPER.planform
+    V_g = designs.control().V_g
+    L, W, h_f, n = pl.L, pl.W, mat.h_f, mat.n
+    a = mat.g
+    L_f = L * (1 - lam)
+    if family == "flexible_tips":
+        span, thick = L_f / 2, (lambda s: h_f)
+    else:
+        span, thick = L / 2, (lambda s: h_f if s < L_f / 2 else h_f * (1 + n / lam))
+    m_aero = quad(lambda s: 0.5 * mat.rho * V_g**2 * W * s, 0, span)[0]
+    m_in = quad(lambda s: mat.rho_s * (a + mat.g) * W * thick(s) * s, 0, span,
+                points=[L_f / 2] if family == "flexible_base" else None)[0]
+    d = S.derive_moment_ratio(family)
+    vals = {"lambda": lam, "L_f": L_f}
+    assert S.evaluate(d.m_aero, **vals) == pytest.approx(m_aero, rel=1e-9)
+    assert S.evaluate(d.m_inertia, **vals) == pytest.approx(m_in, rel=1e-9)
+    assert S.evaluate(d.result, **vals) == pytest.approx(m_aero / m_in, rel=1e-9)
+
+
+def test_moment_ratio_limits():
+    tips, base = S.moment_ratio("flexible_tips"), S.moment_ratio("flexible_base")
+    # a = g, n = 2: the paper's 3/2 for any lambda
+    assert sp.simplify(tips.subs({S.a: S.g, S.n: 2}) - sp.Rational(3, 2)) == 0
+    # lambda = 1: a flexible base with no flexible part still carries the uniform wing's load,
+    # so its ratio is that of a uniform three-sheet half-wing, (n+1)/((1+a/g)(1+n))
+    assert sp.simplify(base.subs(S.lam, 1) - S.g / (S.a + S.g)) == 0
+    # no extra sheets (n -> 0): a single sheet, both families give g/(a+g)
+    assert sp.simplify(base.subs(S.n, 0) - S.g / (S.a + S.g)) == 0
+    assert S.evaluate(S.bending_flip_ratio()) == pytest.approx(7 / 4)
+
+
+def test_printed_supplement_ratios_agree():
+    assert S.printed_ratio("base_ratio", S.moment_ratio("flexible_base")) == pytest.approx(1)
+    assert S.printed_ratio("tips_ratio", S.moment_ratio("flexible_tips")) == pytest.approx(1)
+    assert S.printed_ratio("base_M_aero", S.derive_moment_ratio("flexible_base").m_aero) == \
+        pytest.approx(1 / PAPER.planform.L)
+
+
+def test_beam_eigenvalues():
+    assert S.free_free_eigenvalue() == pytest.approx(4.730040744862704, abs=1e-10)
+    assert S.clamped_free_eigenvalue() == pytest.approx(1.8751040687119611, abs=1e-10)
+
+
+def test_buckling_number_is_beam_frequency_parameter():
+    """N_b = beta_1 ell exactly when Omega is the free beam's first bending frequency."""
+    ell = 0.1
+    mat, W = PAPER.materials, PAPER.planform.W
+    B = mat.E * W * mat.h_f**3 / 12
+    beta1 = S.free_free_eigenvalue()
+    omega1 = (beta1 / ell) ** 2 * math.sqrt(B / (mat.rho_s * mat.h_f * W))
+    assert S.evaluate(S.buckling_number(), Omega=omega1, ell=ell) == pytest.approx(beta1)
+
+
+def test_time_scales_and_crossover():
+    tau_l = S.evaluate(S.derive_tau_linear().result)
+    assert tau_l == pytest.approx(claims.quoted("s_chord.tau_linear"), abs=0.005)
+    I_x = S.evaluate(S.derive_transition().result)
+    tau_a = S.evaluate(S.derive_tau_angular().result, **{"I^*": I_x})
+    assert tau_a == pytest.approx(tau_l, rel=1e-12)
+    # tau_linear does not depend on I*, tau_angular is linear in it
+    assert S.I_star not in S.derive_tau_linear().result.free_symbols
+    assert sp.diff(S.derive_tau_angular().result, S.I_star, 2) == 0
+    # the supplement's printed formula (degrees) equals the derivation
+    assert S.printed_ratio("transition", S.derive_transition().result) == pytest.approx(1)
+    assert S.printed_ratio("transition_main", S.derive_transition().result) == \
+        pytest.approx(math.pi)
+
+
+def test_hinge_stiffness_derivation():
+    K = S.derive_hinge_stiffness().result
+    assert sp.simplify(K - 4 * S.E * S.J / S.L_hat) == 0
+
+
+def test_every_derivation_renders_latex():
+    for d in (S.derive_velocity_scale(), S.derive_cauchy_number(),
+              S.derive_moment_ratio("flexible_tips"), S.derive_moment_ratio("flexible_base"),
+              S.derive_buckling_number(), S.derive_tau_linear(), S.derive_tau_angular(),
+              S.derive_transition(), S.derive_hinge_stiffness()):
+        tex = d.latex()
+        assert tex.startswith(r"\begin{aligned}")
+        assert tex.count(r"\text{") == len(d.steps) >= 1
+
+
+def test_bad_inputs():
+    with pytest.raises(ValueError, match="family"):
+        S.derive_moment_ratio("flexible_everything")
+    with pytest.raises(ValueError, match="no value for symbol"):
+        S.evaluate(S.buckling_number())
