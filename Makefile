@@ -41,7 +41,7 @@ book: cache-check
 	$(BIN)/jupyter-book build book $(BOOK_FLAGS)
 	@test -f book/_build/html/index.html
 
-test: test-py book
+test: lint test-py book
 
 test-py: $(STAMP)
 	MPLBACKEND=Agg $(BIN)/python -m pytest
