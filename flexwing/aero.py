@@ -92,6 +92,13 @@ def coefficients(alpha, paper: Paper = PAPER, form: str | None = None, cd0: floa
     return c_L, c_D
 
 
+def vector_coefficient_function(paper: Paper = PAPER, form: str | None = None):
+    """``alpha array -> (c_L, c_D)`` with the constants bound once (for blade elements)."""
+    form = check_form(form or paper.assumptions.coefficient_form)
+    cd0 = C_D0(paper)
+    return lambda alpha: coefficients(alpha, paper, form, cd0)
+
+
 def coefficient_function(paper: Paper = PAPER, form: str | None = None):
     """A fast scalar ``alpha -> (c_L, c_D)`` closure for the integrators (math, not numpy)."""
     form = check_form(form or paper.assumptions.coefficient_form)

@@ -276,6 +276,21 @@ class Wing:
             return s * W * (L**3 + n / self.ratio * (L**3 - L_f**3)) / 24
         return 0.0
 
+    @property
+    def S_x(self) -> float:
+        """First moment of mass of a moving pane about its hinge, integral s dm (kg m).
+
+        Tips: ``sigma_f W (L_f/2)^2 / 2``; flexible base: ``sigma_f W [L^2 + (n/lambda)(L^2 -
+        L_f^2)] / 8``; zero otherwise.
+        """
+        s, W, L, L_f = self.sigma_f, self.W, self.L, self.L_f
+        if self.family == "flexible_tips":
+            return s * W * (L_f / 2) ** 2 / 2
+        if self.family == "flexible_base":
+            n = self.paper.materials.n
+            return s * W * (L**2 + n / self.ratio * (L**2 - L_f**2)) / 8
+        return 0.0
+
     def summary(self) -> dict:
         """The derived columns of Table 1 and of the model-parameter table, in SI."""
         return {

@@ -30,7 +30,7 @@ from scipy.optimize import brentq
 from . import claims
 from .constants import Paper
 from .designs import Wing, check_positive
-from .models import rigid
+from .models import articulated, rigid
 
 #: The claims that hold the quoted (beta, range) pairs used to infer H.
 H_SOURCES = (
@@ -41,7 +41,7 @@ H_SOURCES = (
 )
 
 #: Default accuracy: range converged to better than 1 mm (see tests/test_rigid.py).
-RTOL, ATOL = 1e-8, 1e-10
+RTOL = 1e-8
 DT_OUT = 1e-3  # s, output grid
 SPEED_LIMIT = 100.0  # m/s; a wing beyond this has left the physical range
 RATE_LIMIT = 1.0e4  # rad/s
@@ -106,12 +106,14 @@ def _check_state(ts, ys, t0):
     """Raise IntegrationError at the first output row that is non-finite or unphysical."""
     bad_nan = ~np.all(np.isfinite(ys), axis=1)
     bad_range = (np.hypot(ys[:, 2], ys[:, 3]) > SPEED_LIMIT) | (np.abs(ys[:, 5]) > RATE_LIMIT)
+    if ys.shape[1] > 6:  # a hinged pane folded back onto the wing has left the model
+        bad_range |= np.abs(ys[:, 6]) >= math.pi / 2
     bad = np.nonzero(bad_nan | bad_range)[0]
     if bad.size:
         k = bad[0]
         what = ("non-finite state" if bad_nan[k] else
                 f"state left the physical range (|v| <= {SPEED_LIMIT} m/s, |thetadot| <= "
-                f"{RATE_LIMIT} rad/s)")
+                f"{RATE_LIMIT} rad/s, |gamma| < 90 deg)")
         raise IntegrationError(f"{what} at t = {ts[k]:.6g} s (integrating from t = {t0:.6g} s):"
                                f" {_fmt(ys[k])}")
 
@@ -135,13 +137,14 @@ def _odeint(f, y0, ts, p, rtol, atol):
     return ys
 
 
-def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=ATOL, dt_out=DT_OUT, chunk=1.0,
+def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT, chunk=1.0,
               z_index=1, vz_index=3, check=_check_state):
     """Integrate ``rhs`` from ``y0`` until ``y[z_index] = -H``; returns (t, Y, landed)."""
     check_positive("H", H)
     check_positive("t_max", t_max)
     check_positive("rtol", rtol)
-    check_positive("atol", atol)
+    for a in np.atleast_1d(atol):
+        check_positive("atol", a)
     check_positive("dt_out", dt_out)
     n_chunk = max(2, int(round(chunk / dt_out)))
     ts_all, ys_all = [np.array([0.0])], [np.asarray(y0, float)[None, :]]
@@ -194,22 +197,50 @@ def frame(t, Y, p, model=rigid) -> pd.DataFrame:
     return df
 
 
+def model_for(wing: Wing, model: str | None = None) -> str:
+    """"articulated" for a spanwise design with a flexible part, else "rigid"."""
+    if model is None:
+        return "articulated" if wing.is_spanwise and wing.ratio < 1.0 else "rigid"
+    if model not in ("rigid", "articulated"):
+        raise ValueError(f"model = {model!r}; the allowed values are 'rigid', 'articulated'")
+    return model
+
+
 def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form: str | None = None,
-        I: float | None = None, rtol: float = RTOL, atol: float = ATOL, dt_out: float = DT_OUT,
-        t_max: float = 30.0, require_landing: bool = True) -> Flight:
-    """Fly ``wing`` with the rigid model from release until it has fallen ``H``.
+        I: float | None = None, rtol: float = RTOL, atol=None, dt_out: float = DT_OUT,
+        t_max: float = 30.0, require_landing: bool = True, model: str | None = None,
+        n_quad: int = articulated.N_QUAD, stiffness_factor: float = 1.0,
+        hinge_terms: str = "derived") -> Flight:
+    """Fly ``wing`` from release until it has fallen ``H``.
 
     ``H`` defaults to :func:`release_height`; ``paper`` to the wing's constants; ``form`` to
-    ``Assumptions.coefficient_form``; ``I`` overrides the wing's moment of inertia.
+    ``Assumptions.coefficient_form``; ``I`` overrides the wing's moment of inertia (rigid model).
+    ``model`` defaults to the articulated model for spanwise designs with a flexible part and to
+    the rigid model otherwise; ``n_quad``, ``stiffness_factor`` and ``hinge_terms`` go to the
+    articulated model. ``atol`` defaults to the model's ``ATOL`` (per state).
     """
     paper = paper or wing.paper
     H = release_height() if H is None else check_positive("H", H)
-    p = rigid.params(wing, paper, form, I)
-    t, Y, landed = integrate(rigid.rhs, rigid.initial_state(paper), p, H=H, t_max=t_max,
-                             rtol=rtol, atol=atol, dt_out=dt_out)
+    name = model_for(wing, model)
+    if name == "rigid":
+        mod, p = rigid, rigid.params(wing, paper, form, I)
+        y0 = rigid.initial_state(paper)
+    else:
+        if I is not None:
+            raise ValueError("I = ... overrides the rigid model's inertia only; got model "
+                             "'articulated'")
+        mod = articulated
+        p = articulated.params(wing, paper, form, n_quad=n_quad,
+                               stiffness_factor=stiffness_factor, hinge_terms=hinge_terms)
+        y0 = articulated.initial_state(paper)
+    atol = np.array(mod.ATOL) if atol is None else atol
+    t, Y, landed = integrate(mod.rhs, y0, p, H=H, t_max=t_max, rtol=rtol, atol=atol,
+                             dt_out=dt_out)
     if require_landing and not landed:
         raise IntegrationError(f"{wing.name} had not fallen H = {H:.4g} m by t_max = {t_max} s; "
                                f"state at t = {t[-1]:.6g} s: {_fmt(Y[-1])}")
-    return Flight(wing, frame(t, Y, p), H, landed,
-                  {"model": "rigid", "form": form or paper.assumptions.coefficient_form,
-                   "I": p[1], "rtol": rtol, "atol": atol})
+    meta = {"model": name, "form": form or paper.assumptions.coefficient_form, "I": p[1],
+            "rtol": rtol, "atol": tuple(float(a) for a in np.atleast_1d(atol))}
+    if name == "articulated":
+        meta.update(n_quad=n_quad, stiffness_factor=stiffness_factor, hinge_terms=hinge_terms)
+    return Flight(wing, frame(t, Y, p, mod), H, landed, meta)

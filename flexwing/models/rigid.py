@@ -34,6 +34,7 @@ from ..constants import PAPER, Paper
 from ..designs import Wing, check_positive
 
 STATE = ("x", "z", "vx", "vz", "theta", "thetadot")
+ATOL = (1e-10,) * 6  # absolute tolerance per state (SI)
 
 
 def params(wing: Wing, paper: Paper | None = None, form: str | None = None, I: float | None = None):

@@ -1,0 +1,168 @@
+r"""Articulated blade-element models of the spanwise non-uniform wings (supplement,
+"Spanwise non-uniform wings: blade-element models").
+
+Two geometries share this module (ASCII: back view, gamma > 0 lifts the moving panes towards
+the wing's normal z_hat)::
+
+    flexible tips: three panes                 flexible middle: two panes
+            gamma /                     \\ gamma      gamma \\     / gamma
+     ____________/ L_f/2       L_f/2 \\____            L/2   \\___/   L/2
+    |____________| rigid middle L_r |                     hinge at y = 0
+     hinges at y = +-L_r/2
+
+Body equations (as the paper writes them, Eq. "linear"): the whole wing of mass m and moment of
+inertia I translates and tumbles like the rigid plate of :mod:`flexwing.models.rigid`, but the
+drag, translational lift and lift torque are integrated along the span from blade elements that
+each see their own relative wind. Rotational lift and the dissipative torque are those of the
+whole wing. The panes' inertia does not feed back into the body equations (the paper's model).
+
+Blade elements. A section of a moving pane at distance s from its hinge moves, relative to the
+air, with (derived in :mod:`flexwing.panes`)
+
+    u_x = v . x_hat - thetadot s sin(gamma)          along the chord
+    u_n = (v . z_hat) cos(gamma) + s gammadot        along the pane's normal n_hat
+
+and feels, per unit span, drag and lift as in :mod:`flexwing.aero` with alpha_r = atan2(u_n, u_x):
+
+    f = -(1/2) rho W |u| [c_D(alpha_r) (u_x, u_n) + c_L(alpha_r) (-u_n, u_x)]   in (x_hat, n_hat)
+    torque density about the tumbling axis: -e W (1/2) rho W c_L(alpha_r) |u|^2
+
+The panes' forces along n_hat contribute cos(gamma) of themselves to the body's z_hat force; their
+spanwise parts cancel between the two mirror-image panes. Integrals over s use Gauss-Legendre
+quadrature with ``n_quad`` nodes per moving pane (default 8; the tests show convergence); the
+middle pane of the tip-flexible wing sees a uniform wind and is integrated exactly.
+
+Hinge equation (derived in :mod:`flexwing.panes`; the paper's printed terms differ as noted
+there)::
+
+    I_x gammaddot = integral s f_n ds - S cos(gamma) (g cos(theta) + a . z_hat)
+                    + I_x thetadot^2 sin(gamma) cos(gamma) - K gamma - k_s gammadot
+
+State ``y`` (SI)::
+
+    y = [x, z, v_x, v_z, theta, thetadot, gamma, gammadot]
+
+Parameters: the tuple built by :func:`params`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..aero import coefficient_function, vector_coefficient_function
+from ..constants import Paper
+from ..designs import SPANWISE, Wing, check_positive
+from . import rigid
+
+STATE = rigid.STATE + ("gamma", "gammadot")
+N_QUAD = 8
+#: Absolute tolerances per state. A stiff hinge (short flexible part) rings at up to ~10^4
+#: rad/s with micro-radian amplitude; resolving it to 1e-10 rad costs seconds and changes the
+#: range by less than 1e-3 mm (tests/test_articulated.py), so gamma is resolved to 1e-7 rad.
+ATOL = rigid.ATOL + (1e-7, 1e-4)
+HINGE_TERMS = ("derived", "printed")
+
+
+def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
+           n_quad: int = N_QUAD, stiffness_factor: float = 1.0, hinge_terms: str = "derived"):
+    """Parameter tuple of :func:`rhs` for a spanwise design.
+
+    ``stiffness_factor`` multiplies the hinge stiffness K (for the rigid-limit checks).
+    ``hinge_terms="printed"`` replaces the derived inertial and centrifugal hinge moments by
+    the paper's printed ones (lab-vertical acceleration, no cos(gamma), and the printed mass
+    factor of the flexible middle's centrifugal moment), to show what they change.
+    """
+    if hinge_terms not in HINGE_TERMS:
+        raise ValueError(f"hinge_terms = {hinge_terms!r}; the allowed values are {HINGE_TERMS}")
+    if wing.family not in SPANWISE:
+        raise ValueError(f"family = {wing.family!r}: the articulated models take one of "
+                         f"{SPANWISE}")
+    if not (isinstance(n_quad, int) and 1 <= n_quad <= 256):
+        raise ValueError(f"n_quad = {n_quad!r} is outside the allowed range 1..256 (integer)")
+    check_positive("stiffness_factor", stiffness_factor)
+    if wing.ratio >= 1.0:
+        raise ValueError(f"ratio = {wing.ratio!r}: a wing with no flexible part has no hinge; "
+                         "the allowed range is (0, 1) (use the rigid model at 1)")
+    paper = paper or wing.paper
+    m, I, kF, kR, kT, kD, g, coef = rigid.params(wing, paper, form)
+    rho, W = paper.materials.rho, wing.W
+    if wing.family == "flexible_tips":
+        L_mid, y_0, span = wing.L_r, wing.L_r / 2, wing.L_f / 2
+    else:
+        L_mid, y_0, span = 0.0, 0.0, wing.L / 2
+    nodes, weights = np.polynomial.legendre.leggauss(n_quad)
+    s_k = 0.5 * span * (nodes + 1.0)
+    w_k = 0.5 * span * weights
+    K = check_positive("K", wing.K * stiffness_factor)
+    k_s = wing.k_s
+    if not (math.isfinite(k_s) and k_s >= 0):
+        raise ValueError(f"k_s = {k_s!r} is outside the allowed range [0, inf)")
+    I_x = check_positive("I_x", wing.I_x)
+    if hinge_terms == "derived":
+        C_c, printed = I_x, False
+    else:
+        from ..panes import printed_centrifugal_coefficient
+
+        C_c, printed = printed_centrifugal_coefficient(wing), True
+    return (m, I, rho * W / 2, kR, paper.aero.e * W, kD, g, coef,
+            vector_coefficient_function(paper, form), L_mid, s_k, w_k, I_x, wing.S_x, K, k_s,
+            C_c, printed)
+
+
+def rhs(t, y, p):
+    """Time derivative of the state ``y`` (see module docstring)."""
+    (m, I, kf, kR, kt, kD, g, coef, coef_v, L_mid, s_k, w_k, I_x, S_x, K, k_s, C_c, printed) = p
+    vx, vz, th, om, ga, gd = y[2], y[3], y[4], y[5], y[6], y[7]
+    c, s = math.cos(th), math.sin(th)
+    vxb, vzb = vx * c + vz * s, -vx * s + vz * c
+    # middle pane (uniform wind): exact integral over L_mid
+    Fx = Fz = T = 0.0
+    if L_mid > 0.0:
+        c_L, c_D = coef(math.atan2(vzb, vxb))
+        sp = math.hypot(vxb, vzb)
+        Fx = -kf * sp * (c_D * vxb - c_L * vzb) * L_mid
+        Fz = -kf * sp * (c_D * vzb + c_L * vxb) * L_mid
+        T = -kt * kf * c_L * sp * sp * L_mid
+    # the two moving panes, by Gauss-Legendre quadrature of one and symmetry
+    cg, sg = math.cos(ga), math.sin(ga)
+    ux = vxb - om * sg * s_k
+    un = vzb * cg + gd * s_k
+    cl, cd = coef_v(np.arctan2(un, ux))
+    spk = np.hypot(ux, un)
+    fx = -kf * spk * (cd * ux - cl * un)
+    fn = -kf * spk * (cd * un + cl * ux)
+    Fx += 2.0 * float(w_k @ fx)
+    Fz += 2.0 * cg * float(w_k @ fn)
+    T += -2.0 * kt * kf * float(w_k @ (cl * spk * spk))
+    M_aero = float(w_k @ (s_k * fn))
+    # body equations (lab frame)
+    fx_lab = Fx * c - Fz * s - kR * om * vz
+    fz_lab = Fx * s + Fz * c + kR * om * vx
+    ax, az = fx_lab / m, fz_lab / m - g
+    torque = T - kD * om * abs(om)
+    if printed:  # the paper's printed terms: lab-vertical acceleration, no cos(gamma)
+        M_in, M_c = -S_x * (g * c + az), C_c * om * om * sg
+    else:
+        M_in, M_c = -S_x * cg * (g * c - ax * s + az * c), C_c * om * om * sg * cg
+    gdd = (M_aero + M_in + M_c - K * ga - k_s * gd) / I_x
+    return [vx, vz, ax, az, om, torque / I, gd, gdd]
+
+
+def initial_state(paper: Paper):
+    """Released at rest, edge-on and undeformed."""
+    return rigid.initial_state(paper) + [0.0, 0.0]
+
+
+def pane_shape(wing: Wing, gamma: float):
+    """Back-view outline of the wing in its own frame: (y, zeta) points along the span (m)."""
+    if wing.family == "flexible_tips":
+        y0, span = wing.L_r / 2, wing.L_f / 2
+    else:
+        y0, span = 0.0, wing.L / 2
+    right = [(y0 + s * math.cos(gamma), s * math.sin(gamma)) for s in (0.0, span)]
+    left = [(-y, z) for y, z in reversed(right)]
+    if y0 > 0:
+        return left + right
+    return left[:-1] + right
