@@ -8,6 +8,7 @@ parts:
   - caption: Models
     chapters:
       - file: rigid
+      - file: spanwise
   - caption: Reference
     chapters:
       - file: notes

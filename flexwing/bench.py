@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import time
 
-from . import designs, simulate
+from . import designs, simulate, studies, sweeps
 
 
 def best_of(fn, repeat: int = 7) -> float:
@@ -27,6 +27,24 @@ def main() -> None:
           f"{t * 1e3:.1f} ms  [target <= 30 ms]")
     print(f"  range {flight.range:.4f} m; change against rtol=1e-11: "
           f"{abs(flight.range - ref) * 1e3:.2e} mm  [target <= 1 mm]")
+
+    grid = studies.SPANWISE_GRID
+    worst = 0.0
+    for fam, r in (("flexible_tips", 0.05), ("flexible_tips", 0.9), ("flexible_base", 0.8)):
+        w = designs.Wing(fam, r)
+        tf = best_of(lambda w=w: simulate.fly(w, H=H), repeat=3)
+        worst = max(worst, tf)
+        print(f"one flexible flight, {w.name}: {tf:.3f} s  [target <= 1 s]")
+    t0 = time.perf_counter()
+    for fam in designs.SPANWISE:
+        sweeps.sweep(fam, grid)
+    t_par = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    for fam in designs.SPANWISE:
+        sweeps.sweep(fam, grid, processes=1)
+    t_ser = time.perf_counter() - t0
+    print(f"spanwise sweep, {2 * len(grid)} flights on all cores: {t_par:.1f} s  [target <= 60 s]")
+    print(f"  one at a time: {t_ser:.1f} s; ratio one-at-a-time / sweep = {t_ser / t_par:.2f}")
 
 
 if __name__ == "__main__":

@@ -8,7 +8,7 @@ The claims live in ``data/claims.toml``, one ``[[claim]]`` table each::
     value    the paper's number, in ``unit``  (or ``low``/``high`` for a stated range)
     unit     the unit of value ("1" when dimensionless)
     kind     "value" (default), "upper" (paper: below value), "lower" (above value),
-             "range" (between low and high)
+             "range" (between low and high); for upper/lower, ``tol`` widens the bound
     tol      absolute tolerance in ``unit``; or ``rtol``, relative. When neither is given the
              tolerance is half a unit of the last digit the paper prints.
     role     "claim" (default) or "input": a number flexwing uses as given
@@ -112,11 +112,13 @@ def quoted(claim_id: str) -> float:
 def _namespace():
     import numpy as np
 
-    from . import aero, designs, metrics, scaling, simulate, studies
+    from . import aero, designs, metrics, models, panes, scaling, simulate, studies
     from .constants import PAPER
+    from .models import articulated, rigid  # noqa: F401 - reachable as models.*
 
     return {"np": np, "math": math, "aero": aero, "designs": designs, "scaling": scaling,
-            "simulate": simulate, "metrics": metrics, "studies": studies, "PAPER": PAPER}
+            "simulate": simulate, "metrics": metrics, "studies": studies, "panes": panes,
+            "models": models, "PAPER": PAPER}
 
 
 def compute(c: Claim) -> float | None:
@@ -138,9 +140,9 @@ def verdict(c: Claim, value: float | None) -> tuple[str, float | None]:
         return ("reproduced" if ok else "differs"), value / mid
     factor = value / c.value if c.value else None
     if c.kind == "upper":
-        ok = value < c.value
+        ok = value < c.value + (c.tol or 0.0)
     elif c.kind == "lower":
-        ok = value > c.value
+        ok = value > c.value - (c.tol or 0.0)
     else:
         ok = abs(value - c.value) <= c.tolerance()
     if ok:

@@ -293,3 +293,176 @@ def sensitivity_figure(table: pd.DataFrame):
     axes[0].set_yticks(y, params)
     axes[0].legend(fontsize=7.5, loc="lower left")
     return fig
+
+
+# ------------------------------------------------------------------------- spanwise wings
+def wing_shapes(flights, n_shapes: int = 6):
+    """Back views of bending wings at the instants they are horizontal, in the lab (Fig. 2a)."""
+    from .models import articulated
+
+    fig, axes = plt.subplots(1, len(flights), figsize=(5.2 * len(flights), 2.6), squeeze=False)
+    for ax, f in zip(axes[0], flights, strict=True):
+        hd = metrics.horizontal_deflection(f.df, t_from=f.duration / 2)
+        hd = hd.iloc[-n_shapes:]
+        cmap = plt.get_cmap("viridis")
+        for j, (_, r) in enumerate(hd.iterrows()):
+            pts = np.array(articulated.pane_shape(f.wing, math.radians(r["lab_deflection"])))
+            ax.plot(pts[:, 0] * 1e3, pts[:, 1] * 1e3, "-o", ms=2.5,
+                    color=cmap(j / max(1, len(hd) - 1)), label=f"t = {r['t']:.2f} s")
+        ax.axhline(0, color="0.7", lw=0.8)
+        top = max(3.0, float(np.abs(hd["lab_deflection"]).max()) * f.wing.L * 1e3 / 2 * 0.02)
+        ax.set_ylim(-1.6 * top, 1.6 * top)
+        ax.set_xlabel("span (mm)")
+        ax.set_ylabel("height (mm)")
+        ax.set_title(f"{designs.FAMILY_LABELS[f.wing.family]}, L_r/L = {f.wing.ratio:g}")
+        ax.legend(fontsize=6.5, ncol=3, loc="lower center")
+    return fig
+
+
+def flapping_angle(flights):
+    """The flapping angle gamma(t) in the wing's own frame (Fig. 2b)."""
+    fig, ax = plt.subplots(figsize=(7.5, 3.0))
+    for f in flights:
+        ax.plot(f.df["t"], np.degrees(f.df["gamma"]), color=COLORS[f.wing.family],
+                label=f"{designs.FAMILY_LABELS[f.wing.family]}, L_r/L = {f.wing.ratio:g}")
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel(r"flapping angle $\gamma$ (deg)")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def animate_flight(flight, n_frames: int = 60):
+    """A side view (trajectory) and back view (wing shape in its own frame) of one flight,
+    as a matplotlib animation (render with ``.to_jshtml()``)."""
+    from matplotlib.animation import FuncAnimation
+
+    from .models import articulated
+
+    df, wing = flight.df, flight.wing
+    idx = np.linspace(0, len(df) - 1, n_frames).astype(int)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(8, 3.4), gridspec_kw={"width_ratios": [1, 1.3]})
+    a1.plot(df["x"], df["z"], color="0.8", lw=1)
+    (chord,) = a1.plot([], [], color=COLORS[wing.family], lw=2.5)
+    a1.set_aspect("equal")
+    a1.set_xlabel("x (m)")
+    a1.set_ylabel("z (m)")
+    a1.set_title("side view")
+    (shape,) = a2.plot([], [], "-o", color=COLORS[wing.family], ms=3)
+    a2.set_xlim(-wing.L / 2 * 1.1e3, wing.L / 2 * 1.1e3)
+    g_max = max(5.0, float(np.degrees(np.abs(df["gamma"]).max())))
+    a2.set_ylim(-wing.L / 2 * 1e3 * math.sin(math.radians(g_max)) - 2,
+                wing.L / 2 * 1e3 * math.sin(math.radians(g_max)) + 2)
+    a2.set_xlabel("span (mm)")
+    a2.set_ylabel("normal (mm)")
+    a2.set_title("back view, wing frame")
+    label = a2.text(0.02, 0.92, "", transform=a2.transAxes, fontsize=8)
+
+    def draw(k):
+        r = df.iloc[idx[k]]
+        dx, dz = wing.W * 2 * math.cos(r["theta"]), wing.W * 2 * math.sin(r["theta"])
+        chord.set_data([r["x"] - dx, r["x"] + dx], [r["z"] - dz, r["z"] + dz])
+        pts = np.array(articulated.pane_shape(wing, r["gamma"])) * 1e3
+        shape.set_data(pts[:, 0], pts[:, 1])
+        label.set_text(f"t = {r['t']:.2f} s, γ = {math.degrees(r['gamma']):+.1f}°")
+        return chord, shape, label
+
+    anim = FuncAnimation(fig, draw, frames=n_frames, interval=80, blit=False)
+    plt.close(fig)
+    return anim
+
+
+def bending_direction_figure(sweeps_by_family):
+    """Simulated lab-frame deflection at the horizontal instants against L_r/L, with the
+    scaling law's predicted direction."""
+    fig, ax = plt.subplots(figsize=(6.2, 3.5))
+    for fam, df in sweeps_by_family.items():
+        ok = df[(df["status"] == "ok") & (df["ratio"] < 1)]
+        pred = sp_lambdify_ratio(fam)(ok["ratio"].to_numpy())
+        ax.plot(ok["ratio"], ok["deflection"], "o-", ms=3.5, color=COLORS[fam],
+                label=f"{designs.FAMILY_LABELS[fam]}: simulated")
+        sign = np.where(pred > 1, 1.0, -1.0)
+        ax.plot(ok["ratio"], sign * 0.5, "_", ms=9, color=COLORS[fam], mew=2,
+                label=f"{designs.FAMILY_LABELS[fam]}: scaling predicts "
+                      f"{'up' if sign.mean() > 0 else 'down'}")
+        bad = df[df["status"] != "ok"]
+        if len(bad):
+            ax.axvspan(bad["ratio"].min() - 0.0125, bad["ratio"].max() + 0.0125,
+                       color=COLORS[fam], alpha=0.08, label="hinge folds (model leaves its range)")
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xlabel(r"$L_r/L$")
+    ax.set_ylabel("mean lab deflection when horizontal (deg)")
+    ax.legend(fontsize=7)
+    return fig
+
+
+def spanwise_trajectories(flights, control_flight):
+    """Figure 3(c) rebuilt: the most flexible wing of each family against the control."""
+    fig, ax = plt.subplots(figsize=(5.6, 4.2))
+    ax.plot(control_flight.df["x"], control_flight.df["z"], color=COLORS["control"],
+            label="control (rigid)")
+    for f in flights:
+        ax.plot(f.df["x"], f.df["z"], color=COLORS[f.wing.family],
+                label=f"{designs.FAMILY_LABELS[f.wing.family]}, L_r/L = {f.wing.ratio:g}")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    ax.legend(fontsize=7.5)
+    return fig
+
+
+def spanwise_performance(sweeps_by_family, printed_by_family=None):
+    """Figure 3(d) rebuilt: range and descent angle against L_r/L, with the values the text
+    quotes (control, L_r/L = 0.75; the widest wings' L_r/L is not stated)."""
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10.5, 3.8))
+    for fam, df in sweeps_by_family.items():
+        ok = df[df["status"] == "ok"]
+        a1.plot(ok["ratio"], ok["range"], "o-", ms=3, color=COLORS[fam],
+                label=f"{designs.FAMILY_LABELS[fam]} (model)")
+        a2.plot(ok["ratio"], ok["beta"], "o-", ms=3, color=COLORS[fam])
+        if printed_by_family is not None:
+            pdf = printed_by_family[fam]
+            pok = pdf[(pdf["status"] == "ok") & (pdf["range"] > 0)]
+            a1.plot(pok["ratio"], pok["range"], "+", ms=5, color=COLORS[fam],
+                    label=f"{designs.FAMILY_LABELS[fam]} (printed hinge terms)")
+            a2.plot(pok["ratio"], pok["beta"], "+", ms=5, color=COLORS[fam])
+    q = claims.quoted
+    a1.plot([1.0], [q("flight.control.range")], **QUOTED_STYLE, label="quoted in the text")
+    a2.plot([1.0], [q("flight.control.beta")], **QUOTED_STYLE)
+    a1.plot([0.75], [q("flight.tips075.range")], **QUOTED_STYLE)
+    a2.plot([0.75], [q("flight.tips075.beta")], **QUOTED_STYLE)
+    for key, fam in (("widest_tips", "flexible_tips"), ("widest_base", "flexible_base")):
+        a1.axhline(q(f"flight.{key}.range"), xmax=0.12, color=COLORS[fam], ls="--", lw=1)
+        a2.axhline(q(f"flight.{key}.beta"), xmax=0.12, color=COLORS[fam], ls="--", lw=1)
+    a1.text(0.01, q("flight.widest_tips.range") + 0.02, "quoted, widest (L_r/L not stated)",
+            fontsize=6.5)
+    a1.set_xlabel(r"$L_r/L$")
+    a1.set_ylabel("range (m)")
+    a2.set_xlabel(r"$L_r/L$")
+    a2.set_ylabel("descent angle β (deg)")
+    a1.legend(fontsize=6.8, loc="lower right")
+    return fig
+
+
+def hinge_frequency_figure(sweeps_by_family):
+    """Hinge natural frequency sqrt(K/I_x) against L_r/L, with the simulated tumbling rates:
+    a pane whose tumbling rate exceeds it has a negative net stiffness and folds."""
+    fig, ax = plt.subplots(figsize=(6.2, 3.5))
+    lam = np.linspace(0.025, 0.975, 200)
+    for fam, df in sweeps_by_family.items():
+        om_h = [studies.hinge_frequency(designs.Wing(fam, r)) for r in lam]
+        ax.plot(lam, om_h, color=COLORS[fam], label=f"{designs.FAMILY_LABELS[fam]}: √(K/I_x)")
+        ok = df[(df["status"] == "ok") & (df["ratio"] < 1)]
+        ax.plot(ok["ratio"], ok["Omega_peak"], "x", ms=4, color=COLORS[fam],
+                label=f"{designs.FAMILY_LABELS[fam]}: simulated peak tumbling rate")
+        bad = df[df["status"] != "ok"]
+        if len(bad):
+            ax.axvspan(bad["ratio"].min() - 0.0125, bad["ratio"].max() + 0.0125,
+                       color=COLORS[fam], alpha=0.08, label="hinge folds in the model")
+    lo, hi = claims.quoted("flight.Omega")
+    ax.axhspan(lo, hi, color="k", alpha=0.07, label=f"Ω = {lo:g}-{hi:g} rad/s quoted in the text")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$L_r/L$")
+    ax.set_ylabel("rate (rad/s)")
+    ax.legend(fontsize=6.8, loc="upper left")
+    return fig

@@ -90,3 +90,29 @@ def transient_duration(ht: pd.DataFrame, beta_terminal: float, band: float = 2.0
     outside = np.nonzero(~inside)[0]
     first_in = 0 if outside.size == 0 else outside[-1] + 1
     return float(ht["t1"].iloc[first_in])
+
+
+def horizontal_deflection(df: pd.DataFrame, t_from: float = 0.0) -> pd.DataFrame:
+    """Pane deflection in the lab at the instants the middle of the wing is horizontal.
+
+    At theta = k pi the wing's normal z_hat points up (k even) or down (k odd); a pane raised by
+    gamma in the wing's frame is raised by gamma cos(theta) in the lab. Returns one row per
+    horizontal instant after ``t_from`` with the lab deflection angle in degrees (> 0: the
+    moving panes are above the hinge, a cup shape for tips and a cap shape inverted for a
+    flexible middle, see the spanwise chapter).
+    """
+    if "gamma" not in df:
+        raise ValueError("this flight has no hinge (column 'gamma'): no deflection to measure")
+    t, th, ga = df["t"].to_numpy(), df["theta"].to_numpy(), df["gamma"].to_numpy()
+    k = np.floor(th / math.pi + 1e-12)
+    idx = np.nonzero(np.diff(k) != 0)[0]
+    rows = []
+    for i in idx:
+        target = max(k[i], k[i + 1]) * math.pi
+        f = (target - th[i]) / (th[i + 1] - th[i])
+        ti = t[i] + f * (t[i + 1] - t[i])
+        if ti < t_from:
+            continue
+        gi = ga[i] + f * (ga[i + 1] - ga[i])
+        rows.append({"t": ti, "lab_deflection": math.degrees(gi * math.cos(target))})
+    return pd.DataFrame(rows, columns=["t", "lab_deflection"])

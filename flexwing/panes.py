@@ -19,7 +19,7 @@ in the lab and theta counter-clockwise in the (x, z) plane (as in :mod:`flexwing
 left pane is the mirror image. The hinge equation is the balance of moments about the hinge
 axis (through r_c + y_0 y_hat, along x_hat) of the pane's weight and inertia (d'Alembert),
 
-    integral over the pane of [(r - r_P) x (g - r'')] . x_hat  dm  + M_aero - K gamma - k_s gamma' = 0,
+    int [(r - r_P) x (g - r'')] . x_hat dm + M_aero - K gamma - k_s gamma' = 0   (over the pane)
 
 which :func:`derive_hinge_equation` integrates over the pane's mass layout (one sheet over the
 flexible part; for the flexible middle, h_r = h_f (1 + n/lambda) over the rigid outer part) and

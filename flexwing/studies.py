@@ -156,3 +156,116 @@ def convergence_of_range(rtols=(1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)):
     df = pd.DataFrame(rows)
     df["change from tightest (mm)"] = (df["range"] - df["range"].iloc[-1]) * 1e3
     return df
+
+
+# ------------------------------------------------------------------------- spanwise sweeps
+SPANWISE_GRID = tuple(round(0.025 * k, 3) for k in range(1, 41))  # 40 values of L_r/L
+
+
+@functools.cache
+def spanwise_sweep(family: str, hinge_terms: str = "derived"):
+    """The articulated model over ``SPANWISE_GRID`` (rows: see flexwing.sweeps.flight_row)."""
+    from . import sweeps
+
+    return sweeps.sweep(family, SPANWISE_GRID, hinge_terms=hinge_terms)
+
+
+def spanwise_row(family: str, ratio: float, hinge_terms: str = "derived") -> dict:
+    df = spanwise_sweep(family, hinge_terms)
+    i = int((df["ratio"] - ratio).abs().idxmin())
+    if abs(df["ratio"].iloc[i] - ratio) > 1e-9:
+        raise ValueError(f"ratio = {ratio!r} is not on the spanwise grid {SPANWISE_GRID}")
+    return df.iloc[i].to_dict()
+
+
+def max_range_ratio(families=designs.SPANWISE) -> float:
+    """Largest range of a flexible design over the control's, over the spanwise sweeps."""
+    ctrl = control_flight().range
+    best = max(float(spanwise_sweep(f)["range"][spanwise_sweep(f)["ratio"] < 1].max())
+               for f in families)
+    return best / ctrl
+
+
+def best_ratio(family: str) -> float:
+    """L_r/L of the longest flight of ``family`` (ties broken towards the stiffer wing)."""
+    df = spanwise_sweep(family)
+    df = df[df["status"] == "ok"]
+    top = df["range"].max()
+    return float(df[df["range"] >= top - 1e-6]["ratio"].max())
+
+
+def deflection_extreme(family: str, which: str) -> float:
+    df = spanwise_sweep(family)
+    df = df[(df["status"] == "ok") & (df["ratio"] < 1)]
+    return float(df["deflection"].min() if which == "min" else df["deflection"].max())
+
+
+def folded_fraction(family: str) -> float:
+    df = spanwise_sweep(family)
+    return float((df["status"] != "ok").mean())
+
+
+def max_simulated_buckling_number() -> float:
+    """(F_c/F_e)^(1/4) with each design's own peak simulated tumbling rate, maximised."""
+    expr = scaling.buckling_number()
+    best = 0.0
+    for fam in designs.SPANWISE:
+        df = spanwise_sweep(fam)
+        for _, r in df[(df["status"] == "ok") & (df["ratio"] < 1)].iterrows():
+            w = designs.Wing(fam, r["ratio"])
+            best = max(best, scaling.evaluate(expr, Omega=r["Omega_peak"], ell=w.L_hat))
+    return best
+
+
+def hinge_frequency(wing) -> float:
+    """Natural frequency sqrt(K / I_x) of a moving pane on its hinge (rad/s)."""
+    return math.sqrt(wing.K / wing.I_x)
+
+
+def fold_threshold(family: str = "flexible_base") -> float:
+    """Largest L_r/L of the sweep whose hinge folds (the model leaves its range)."""
+    df = spanwise_sweep(family)
+    bad = df[df["status"] != "ok"]
+    return float(bad["ratio"].max()) if len(bad) else 0.0
+
+
+@functools.cache
+def spanwise_flight(family: str, ratio: float, hinge_terms: str = "derived"):
+    """One articulated flight from H (for figures)."""
+    return simulate.fly(designs.Wing(family, ratio), hinge_terms=hinge_terms)
+
+
+def most_flexible_flying(family: str) -> float:
+    """Smallest L_r/L of the sweep that flies to the ground."""
+    df = spanwise_sweep(family)
+    return float(df[df["status"] == "ok"]["ratio"].min())
+
+
+def quadrature_convergence(family: str, ratio: float, nodes=(2, 4, 8, 16, 32)):
+    """Range against the number of Gauss nodes per moving pane."""
+    import pandas as pd
+
+    wing = designs.Wing(family, ratio)
+    rows = [{"n_quad": q, "range": simulate.fly(wing, n_quad=q).range} for q in nodes]
+    df = pd.DataFrame(rows)
+    df["change from finest (mm)"] = (df["range"] - df["range"].iloc[-1]) * 1e3
+    return df
+
+
+def stiffness_convergence(family: str, ratio: float, factors=(1, 10, 100, 1000, 10000)):
+    """Largest trajectory distance to the rigid control as K is multiplied by each factor."""
+    import numpy as np
+    import pandas as pd
+
+    wing = designs.Wing(family, ratio)
+    H = simulate.release_height()
+    rigid = simulate.fly(designs.control(), H=H).df
+    rows = []
+    for k in factors:
+        df = simulate.fly(wing, H=H, stiffness_factor=k, require_landing=True).df
+        n = min(len(df), len(rigid)) - 1
+        dist = np.hypot(df["x"].to_numpy()[:n] - rigid["x"].to_numpy()[:n],
+                        df["z"].to_numpy()[:n] - rigid["z"].to_numpy()[:n])
+        rows.append({"K factor": k, "max distance to rigid (m)": float(dist.max()),
+                     "max |gamma| (deg)": float(np.degrees(np.abs(df["gamma"]).max()))})
+    return pd.DataFrame(rows)

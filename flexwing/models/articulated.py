@@ -51,7 +51,7 @@ import math
 
 import numpy as np
 
-from ..aero import coefficient_function, vector_coefficient_function
+from ..aero import vector_coefficient_function
 from ..constants import Paper
 from ..designs import SPANWISE, Wing, check_positive
 from . import rigid
@@ -88,10 +88,8 @@ def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
     paper = paper or wing.paper
     m, I, kF, kR, kT, kD, g, coef = rigid.params(wing, paper, form)
     rho, W = paper.materials.rho, wing.W
-    if wing.family == "flexible_tips":
-        L_mid, y_0, span = wing.L_r, wing.L_r / 2, wing.L_f / 2
-    else:
-        L_mid, y_0, span = 0.0, 0.0, wing.L / 2
+    # length of the middle pane (uniform wind) and of each moving pane
+    L_mid, span = (wing.L_r, wing.L_f / 2) if wing.family == "flexible_tips" else (0.0, wing.L / 2)
     nodes, weights = np.polynomial.legendre.leggauss(n_quad)
     s_k = 0.5 * span * (nodes + 1.0)
     w_k = 0.5 * span * weights

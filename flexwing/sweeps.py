@@ -1,0 +1,90 @@
+"""Many designs at once, spread over the machine's cores.
+
+``sweep`` flies one family over a list of ratios and returns one row per design. Each flight is
+independent and deterministic, so the rows are identical to flying the designs one at a time
+(``processes=1``); the test suite checks this. A flight that leaves the model's physical range
+(for instance a hinge that folds under centrifugal load) is not dropped silently: its row has
+``status`` set to the error message and no range.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pandas as pd
+
+from . import designs, metrics, simulate
+
+N_LAST = 4  # half-turns averaged for the descent angle of a flight from H
+
+
+def flight_row(family: str, ratio: float, kwargs: dict | None = None) -> dict:
+    """Fly one design and summarise it (one sweep row)."""
+    kwargs = dict(kwargs or {})
+    wing = designs.Wing(family, ratio)
+    row = {"family": family, "ratio": ratio, "I_star": wing.I_star, "Cy": wing.Cy}
+    try:
+        f = simulate.fly(wing, **kwargs)
+    except simulate.IntegrationError as exc:
+        row.update(status=str(exc), range=math.nan, beta=math.nan, V=math.nan,
+                   Omega=math.nan, Omega_peak=math.nan, deflection=math.nan,
+                   deflection_amplitude=math.nan, transient=math.nan)
+        return row
+    df = f.df
+    ht = metrics.half_turns(df)
+    last = ht.iloc[-N_LAST:] if len(ht) >= N_LAST else ht
+    row.update(status="ok", range=f.range, duration=f.duration,
+               beta=float(last["beta"].mean()) if len(last) else math.nan,
+               V=float(last["V"].mean()) if len(last) else math.nan,
+               Omega=float(last["Omega"].mean()) if len(last) else math.nan,
+               Omega_peak=float(np.abs(df["thetadot"]).max()))
+    if "gamma" in df:
+        late = df["t"] >= df["t"].iloc[-1] / 2
+        hd = metrics.horizontal_deflection(df, t_from=float(df["t"].iloc[-1]) / 2)
+        row.update(deflection=float(hd["lab_deflection"].mean()) if len(hd) else math.nan,
+                   deflection_amplitude=float(np.degrees(np.abs(df["gamma"][late]).max())))
+    else:
+        row.update(deflection=0.0, deflection_amplitude=0.0)
+    return row
+
+
+def _run(task):
+    return flight_row(*task)
+
+
+def sweep(family: str, ratios, *, processes: int | None = None, progress=None,
+          **fly_kwargs) -> pd.DataFrame:
+    """Fly ``family`` at every ratio; ``processes`` defaults to the number of cores.
+
+    ``progress`` is called with (done, total) after each design (the command line uses it).
+    """
+    if family not in designs.FAMILIES:
+        raise ValueError(f"family = {family!r} is not one of {designs.FAMILIES}")
+    ratios = [float(r) for r in ratios]
+    for r in ratios:
+        designs.check_in_range("ratio (L_r/L or W_r/W)", r, 0.0, 1.0)
+    tasks = [(family, r, fly_kwargs) for r in ratios]
+    processes = processes or os.cpu_count() or 1
+    if processes < 1:
+        raise ValueError(f"processes = {processes!r} is outside the allowed range >= 1")
+    rows = []
+    if processes == 1 or len(tasks) == 1:
+        for i, task in enumerate(tasks):
+            rows.append(_run(task))
+            if progress:
+                progress(i + 1, len(tasks))
+    else:
+        with ProcessPoolExecutor(max_workers=processes) as pool:
+            for i, row in enumerate(pool.map(_run, tasks, chunksize=1)):
+                rows.append(row)
+                if progress:
+                    progress(i + 1, len(tasks))
+    return pd.DataFrame(rows)
+
+
+def ratios_grid(n: int = 40, lo: float = 0.025, hi: float = 1.0) -> list:
+    """n evenly spaced ratios from lo to hi (inclusive)."""
+    return [float(x) for x in np.linspace(lo, hi, n)]
