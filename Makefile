@@ -53,4 +53,4 @@ lint: $(STAMP)
 	$(BIN)/ruff check flexwing tests
 
 clean:
-	rm -rf book/_build .pytest_cache
+	rm -rf book/_build .pytest_cache .flexwing-cache

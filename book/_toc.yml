@@ -9,6 +9,7 @@ parts:
     chapters:
       - file: rigid
       - file: spanwise
+      - file: chordwise
   - caption: Reference
     chapters:
       - file: notes

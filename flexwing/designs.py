@@ -311,6 +311,21 @@ class Wing:
         }
 
 
+def tips_with_thick_middle_I(lam: float, wr: float, paper: Paper = PAPER) -> float:
+    """Moment of inertia (kg m^2) of a wing whose n extra sheets fill the block
+    |y| < L_r/2, |xi| < W_r/2 (flexible tips, thick middle), lam = L_r/L, wr = W_r/W.
+
+    The block has thickness h_f (1 + n / (lam wr)); I = rho_eff [L h_f W^3 + (h_r - h_f) L_r
+    W_r^3] / 12. At wr = 1 it is the flexible-tips family's I, at lam = 1 the thick-middle one.
+    """
+    check_in_range("L_r/L", lam, 0.0, 1.0)
+    check_in_range("W_r/W", wr, 0.0, 1.0)
+    base = Wing("control", 1.0, paper)
+    L, W, h_f, n = base.L, base.W, base.h_f, paper.materials.n
+    extra = h_f * n / (lam * wr)
+    return base.rho_eff * (L * h_f * W**3 + extra * lam * L * (wr * W) ** 3) / 12
+
+
 def control(paper: Paper = PAPER) -> Wing:
     """The uniform three-sheet control wing."""
     return Wing("control", 1.0, paper)

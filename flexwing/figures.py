@@ -466,3 +466,84 @@ def hinge_frequency_figure(sweeps_by_family):
     ax.set_ylabel("rate (rad/s)")
     ax.legend(fontsize=6.8, loc="upper left")
     return fig
+
+
+# ------------------------------------------------------------------------- chordwise layout
+def chordwise_trajectories(flights, control_flight):
+    """Figure 6(a) rebuilt: a representative wing of each chordwise family and the control."""
+    fig, ax = plt.subplots(figsize=(5.6, 4.2))
+    ax.plot(control_flight.df["x"], control_flight.df["z"], color=COLORS["control"],
+            label="control")
+    for f in flights:
+        ax.plot(f.df["x"], f.df["z"], color=COLORS[f.wing.family],
+                label=f"{designs.FAMILY_LABELS[f.wing.family]}, W_r/W = {f.wing.ratio:g}, "
+                      f"I* = {f.wing.I_star:.2f}")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    ax.legend(fontsize=7.5)
+    return fig
+
+
+def range_vs_inertia(df):
+    """Figure 6(b) rebuilt: range against I/(rho L W^4) for both chordwise families."""
+    fig, ax = plt.subplots(figsize=(5.6, 3.5))
+    for fam in designs.CHORDWISE:
+        d = df[df["family"] == fam]
+        ok, bad = d[d["status"] == "ok"], d[d["status"] != "ok"]
+        ax.plot(ok["I_star"], ok["range"], "o-", ms=4, color=COLORS[fam],
+                label=designs.FAMILY_LABELS[fam])
+        if len(bad):
+            ax.plot(bad["I_star"], bad["range"], "x", ms=6, color=COLORS[fam],
+                    label="does not settle into tumbling")
+    ax.set_xlabel(r"$I/(\rho L W^4)$ (flexwing)")
+    ax.set_ylabel("range from H (m)")
+    ax.legend(fontsize=7.5)
+    return fig
+
+
+def transient_vs_inertia(df, knee: dict):
+    """Figure 6(c) rebuilt: simulated transient against I*, with the two scaling laws."""
+    tl = scaling.evaluate(scaling.derive_tau_linear().result)
+    I_c = scaling.evaluate(scaling.derive_transition().result)
+    I_c_rescaled = studies.transition_in_flexwing_units()
+    ta_expr = scaling.derive_tau_angular().result
+    xs = np.linspace(0, 1.1 * max(df["I_star"].max(), 1.0), 100)
+    fig, ax = plt.subplots(figsize=(6.2, 3.7))
+    for fam in designs.CHORDWISE:
+        d = df[(df["family"] == fam) & (df["status"] == "ok")]
+        ax.plot(d["I_star"], d["transient"], "o", ms=4, color=COLORS[fam],
+                label=f"{designs.FAMILY_LABELS[fam]} (simulated)")
+    ax.plot(xs, [tl] * len(xs), color="k", lw=1, label=r"$\tau_\mathrm{linear}$ (scaling)")
+    ax.plot(xs, [scaling.evaluate(ta_expr, **{"I^*": x}) for x in xs], color="k", ls="--",
+            lw=1, label=r"$\tau_\mathrm{angular}$ (scaling)")
+    ax.plot(xs, np.maximum(knee["tau_0"], knee["k"] * xs), color=COLORS["model"], lw=3,
+            alpha=0.6, label=f"fit max(τ₀, k I*), knee at I* = {knee['knee']:.2f}")
+    ax.axvline(I_c_rescaled, color="0.4", ls=":", lw=1)
+    ax.text(I_c_rescaled, ax.get_ylim()[1] * 0.3,
+            f" crossover {I_c:.2f} on the paper's\n scale = {I_c_rescaled:.2f} on flexwing's",
+            fontsize=7)
+    ax.set_xlabel(r"$I/(\rho L W^4)$ (flexwing)")
+    ax.set_ylabel("transient duration (s)")
+    ax.set_ylim(0, None)
+    ax.legend(fontsize=7, loc="upper left")
+    return fig
+
+
+def design_map_figure(df, best: dict):
+    """Range over (L_r/L, W_r/W) for tip-flexible wings with a thick middle."""
+    lams = np.sort(df["L_r/L"].unique())
+    wrs = np.sort(df["W_r/W"].unique())
+    Z = df.pivot(index="W_r/W", columns="L_r/L", values="range").loc[wrs, lams].to_numpy()
+    fig, ax = plt.subplots(figsize=(5.8, 4.4))
+    mesh = ax.pcolormesh(lams, wrs, np.ma.masked_invalid(np.clip(Z, 0, None)), shading="nearest",
+                         cmap="viridis")
+    fig.colorbar(mesh, ax=ax, label="range from H (m)")
+    ax.plot([best["L_r/L"]], [best["W_r/W"]], "*", ms=14, mfc="white", mec="k",
+            label=f"best: L_r/L = {best['L_r/L']:.2f}, W_r/W = {best['W_r/W']:.2f}")
+    ax.plot([1.0], [1.0], "s", ms=8, mfc="none", mec="w", label="control")
+    ax.set_xlabel(r"$L_r/L$ (span of the rigid middle)")
+    ax.set_ylabel(r"$W_r/W$ (chord of the thick strip)")
+    ax.legend(fontsize=7.5, loc="lower left")
+    ax.grid(False)
+    return fig

@@ -214,7 +214,7 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
     """Fly ``wing`` from release until it has fallen ``H``.
 
     ``H`` defaults to :func:`release_height`; ``paper`` to the wing's constants; ``form`` to
-    ``Assumptions.coefficient_form``; ``I`` overrides the wing's moment of inertia (rigid model).
+    ``Assumptions.coefficient_form``; ``I`` overrides the wing's moment of inertia.
     ``model`` defaults to the articulated model for spanwise designs with a flexible part and to
     the rigid model otherwise; ``n_quad``, ``stiffness_factor`` and ``hinge_terms`` go to the
     articulated model. ``atol`` defaults to the model's ``ATOL`` (per state).
@@ -226,11 +226,8 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
         mod, p = rigid, rigid.params(wing, paper, form, I)
         y0 = rigid.initial_state(paper)
     else:
-        if I is not None:
-            raise ValueError("I = ... overrides the rigid model's inertia only; got model "
-                             "'articulated'")
         mod = articulated
-        p = articulated.params(wing, paper, form, n_quad=n_quad,
+        p = articulated.params(wing, paper, form, n_quad=n_quad, I=I,
                                stiffness_factor=stiffness_factor, hinge_terms=hinge_terms)
         y0 = articulated.initial_state(paper)
     atol = np.array(mod.ATOL) if atol is None else atol

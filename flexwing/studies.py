@@ -7,10 +7,50 @@ computed once per process and the same number appears everywhere.
 from __future__ import annotations
 
 import functools
+import hashlib
 import math
+import os
+import pickle
+from pathlib import Path
 
 from . import designs, metrics, scaling, simulate
 from .constants import PAPER, Paper
+
+_ROOT = Path(__file__).resolve().parent.parent
+
+
+def _source_hash() -> str:
+    h = hashlib.sha256()
+    for p in sorted(list((_ROOT / "flexwing").rglob("*.py")) + list((_ROOT / "data").glob("*"))):
+        h.update(p.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def persistent(func):
+    """Cache a study on disk, keyed by its arguments and a hash of the package and its data,
+    so that the book's chapters (each its own kernel) and the tests share one computation.
+    ``FLEXWING_CACHE`` names the folder (default ``.flexwing-cache`` in the repository);
+    ``FLEXWING_CACHE=off`` disables it. A changed source file invalidates every entry."""
+
+    @functools.wraps(func)
+    def wrapper(*args):
+        where = os.environ.get("FLEXWING_CACHE", str(_ROOT / ".flexwing-cache"))
+        if where == "off":
+            return func(*args)
+        key = hashlib.sha256(repr((func.__qualname__, args)).encode()).hexdigest()[:20]
+        path = Path(where) / _source_hash() / f"{func.__name__}-{key}.pkl"
+        if path.exists():
+            with open(path, "rb") as fh:
+                return pickle.load(fh)
+        value = func(*args)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        with open(tmp, "wb") as fh:
+            pickle.dump(value, fh)
+        os.replace(tmp, path)
+        return value
+
+    return functools.cache(wrapper)
 
 LONG_FALL = 6.0  # m: a fall long enough for about 40 half-turns, to read terminal values
 
@@ -21,7 +61,7 @@ def control_flight(form: str | None = None, paper: Paper = PAPER) -> simulate.Fl
     return simulate.fly(designs.control(paper), form=form, paper=paper)
 
 
-@functools.cache
+@persistent
 def long_flight(family: str = "control", ratio: float = 1.0, form: str | None = None,
                 paper: Paper = PAPER) -> simulate.Flight:
     """A long fall of one design (rigid model), for terminal values and transients."""
@@ -121,7 +161,7 @@ def rigid_summary(paper: Paper = PAPER, form: str | None = None) -> dict:
 SENSITIVITY_PARAMETERS = ("C_L", "C_R", "C_D", "e", "mu")
 
 
-@functools.cache
+@persistent
 def sensitivity(change: float = 0.2):
     """beta, V, Omega, range of the control wing with each parameter changed by +-change."""
     import pandas as pd
@@ -135,7 +175,7 @@ def sensitivity(change: float = 0.2):
     return pd.DataFrame(rows)
 
 
-@functools.cache
+@persistent
 def coefficient_form_comparison():
     """rigid_summary for each coefficient form."""
     import pandas as pd
@@ -162,7 +202,7 @@ def convergence_of_range(rtols=(1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)):
 SPANWISE_GRID = tuple(round(0.025 * k, 3) for k in range(1, 41))  # 40 values of L_r/L
 
 
-@functools.cache
+@persistent
 def spanwise_sweep(family: str, hinge_terms: str = "derived"):
     """The articulated model over ``SPANWISE_GRID`` (rows: see flexwing.sweeps.flight_row)."""
     from . import sweeps
@@ -269,3 +309,106 @@ def stiffness_convergence(family: str, ratio: float, factors=(1, 10, 100, 1000, 
         rows.append({"K factor": k, "max distance to rigid (m)": float(dist.max()),
                      "max |gamma| (deg)": float(np.degrees(np.abs(df["gamma"]).max()))})
     return pd.DataFrame(rows)
+
+
+# ------------------------------------------------------------------------- chordwise layout
+CHORDWISE_GRID = tuple(round(0.05 * k, 3) for k in range(1, 21))  # 20 values of W_r/W
+MAP_GRID = tuple(float(x) for x in __import__("numpy").linspace(0.1, 1.0, 15))
+
+
+@persistent
+def chordwise_sweep(family: str):
+    """Range, terminal angle and transient of ``family`` over ``CHORDWISE_GRID``."""
+    from . import sweeps
+
+    return sweeps.sweep(family, CHORDWISE_GRID, kind="chordwise")
+
+
+def chordwise_all():
+    import pandas as pd
+
+    return pd.concat([chordwise_sweep(f) for f in designs.CHORDWISE], ignore_index=True)
+
+
+def chordwise_tumbling():
+    df = chordwise_all()
+    return df[df["status"] == "ok"]
+
+
+def chordwise_beta_spread() -> float:
+    """max - min of the terminal descent angle over the chordwise wings that tumble (deg)."""
+    b = chordwise_tumbling()["beta"]
+    return float(b.max() - b.min())
+
+
+def chordwise_beta_mean() -> float:
+    return float(chordwise_tumbling()["beta"].mean())
+
+
+def range_inertia_rank_correlation(family: str) -> float:
+    """Spearman rank correlation of range against I/(rho L W^4) over a chordwise family."""
+    from scipy.stats import spearmanr
+
+    df = chordwise_sweep(family)
+    df = df[df["status"] == "ok"]
+    return float(spearmanr(df["I_star"], df["range"]).statistic)
+
+
+def thick_edges_drop_ratio(split: float = 0.4) -> float:
+    """Mean |d range / d(W_r/W)| of the thick-edge wings below ``split`` over that above."""
+    import numpy as np
+
+    df = chordwise_sweep("thick_edges")
+    r, x = df["range"].to_numpy(), df["ratio"].to_numpy()
+    slope = np.abs(np.diff(r) / np.diff(x))
+    mid = 0.5 * (x[1:] + x[:-1])
+    return float(slope[mid < split].mean() / slope[mid > split].mean())
+
+
+def transient_knee() -> dict:
+    """Fit tau = max(tau_0, k I*) to the simulated transients; the knee is tau_0 / k."""
+    import numpy as np
+    from scipy.optimize import least_squares
+
+    df = chordwise_tumbling()
+    x, y = df["I_star"].to_numpy(), df["transient"].to_numpy()
+
+    def resid(p):
+        return np.maximum(p[0], p[1] * x) - y
+
+    fit = least_squares(resid, [float(np.median(y)), float(y.max() / x.max())],
+                        bounds=([0, 0], [np.inf, np.inf]))
+    tau0, k = fit.x
+    return {"tau_0": float(tau0), "k": float(k), "knee": float(tau0 / k) if k > 0 else math.inf}
+
+
+def transition_in_flexwing_units() -> float:
+    """The crossover I* of the scaling law, rescaled as if the paper's tabulated I* (3.60 for
+    the control) and flexwing's differ by one constant factor."""
+    from . import claims
+
+    factor = designs.control().I_star / claims.quoted("table1.I_star")
+    return scaling.evaluate(scaling.derive_transition().result) * factor
+
+
+@functools.cache
+def chordwise_flight(family: str, ratio: float):
+    return simulate.fly(designs.Wing(family, ratio))
+
+
+@persistent
+def design_map():
+    """Range over (L_r/L, W_r/W) in ``MAP_GRID`` x ``MAP_GRID``: tips flexible, middle thick."""
+    from . import sweeps
+
+    return sweeps.design_map(MAP_GRID, MAP_GRID)
+
+
+def best_design() -> dict:
+    df = design_map()
+    df = df[df["status"] == "ok"]
+    return df.loc[df["range"].idxmax()].to_dict()
+
+
+def best_design_gain() -> float:
+    return best_design()["range"] / control_flight().range

@@ -51,24 +51,54 @@ def flight_row(family: str, ratio: float, kwargs: dict | None = None) -> dict:
     return row
 
 
+def chordwise_row(family: str, ratio: float, kwargs: dict | None = None) -> dict:
+    """Range from H, terminal descent angle and transient duration of one design (rigid
+    model), the quantities of the chordwise figures."""
+    kwargs = dict(kwargs or {})
+    long_fall = kwargs.pop("long_fall", 6.0)
+    wing = designs.Wing(family, ratio)
+    row = {"family": family, "ratio": ratio, "I_star": wing.I_star}
+    f = simulate.fly(wing, **kwargs)
+    g = simulate.fly(wing, **dict(kwargs, H=long_fall))
+    ht = metrics.half_turns(g.df)
+    row["range"] = f.range
+    try:
+        term = metrics.terminal(g.df, wing.W, wing.V_g)
+        row.update(status="ok", beta=term["beta"], V=term["V"], Omega=term["Omega"],
+                   transient=metrics.transient_duration(ht, term["beta"]))
+    except ValueError as exc:  # no steady tumbling within the long fall
+        row.update(status=f"does not settle into tumbling within {long_fall} m: {exc}",
+                   beta=math.nan, V=math.nan, Omega=math.nan, transient=math.nan)
+    return row
+
+
+def map_row(lam: float, wr: float, kwargs: dict | None = None) -> dict:
+    """Range of a tip-flexible wing whose rigid middle carries its extra sheets in a
+    mid-chord strip of width W_r (the design map)."""
+    I = designs.tips_with_thick_middle_I(lam, wr)
+    wing = designs.flexible_tips(lam) if lam < 1 else designs.thick_middle(wr)
+    row = {"L_r/L": lam, "W_r/W": wr, "I_star": I / (wing.paper.materials.rho * wing.L
+                                                      * wing.W**4)}
+    try:
+        f = simulate.fly(wing, I=I, **dict(kwargs or {}))
+        row.update(status="ok", range=f.range)
+    except simulate.IntegrationError as exc:
+        row.update(status=str(exc), range=math.nan)
+    return row
+
+
+ROW_FUNCTIONS = {"flight": flight_row, "chordwise": chordwise_row, "map": map_row}
+
+
 def _run(task):
-    return flight_row(*task)
+    kind, a, b, kwargs = task
+    return ROW_FUNCTIONS[kind](a, b, kwargs)
 
 
-def sweep(family: str, ratios, *, processes: int | None = None, progress=None,
-          **fly_kwargs) -> pd.DataFrame:
-    """Fly ``family`` at every ratio; ``processes`` defaults to the number of cores.
-
-    ``progress`` is called with (done, total) after each design (the command line uses it).
-    """
-    if family not in designs.FAMILIES:
-        raise ValueError(f"family = {family!r} is not one of {designs.FAMILIES}")
-    ratios = [float(r) for r in ratios]
-    for r in ratios:
-        designs.check_in_range("ratio (L_r/L or W_r/W)", r, 0.0, 1.0)
-    tasks = [(family, r, fly_kwargs) for r in ratios]
+def run_tasks(tasks, processes: int | None = None, progress=None) -> pd.DataFrame:
+    """Run (kind, arg1, arg2, kwargs) tasks over ``processes`` workers, in order."""
     processes = processes or os.cpu_count() or 1
-    if processes < 1:
+    if not (isinstance(processes, int) and processes >= 1):
         raise ValueError(f"processes = {processes!r} is outside the allowed range >= 1")
     rows = []
     if processes == 1 or len(tasks) == 1:
@@ -83,6 +113,31 @@ def sweep(family: str, ratios, *, processes: int | None = None, progress=None,
                 if progress:
                     progress(i + 1, len(tasks))
     return pd.DataFrame(rows)
+
+
+def sweep(family: str, ratios, *, processes: int | None = None, progress=None,
+          kind: str = "flight", **fly_kwargs) -> pd.DataFrame:
+    """Fly ``family`` at every ratio; ``processes`` defaults to the number of cores.
+
+    ``kind`` is "flight" (one flight from H per design, any model) or "chordwise" (adds a long
+    fall for the terminal angle and the transient). ``progress`` is called with (done, total)
+    after each design (the command line uses it).
+    """
+    if family not in designs.FAMILIES:
+        raise ValueError(f"family = {family!r} is not one of {designs.FAMILIES}")
+    if kind not in ("flight", "chordwise"):
+        raise ValueError(f"kind = {kind!r}; the allowed values are 'flight', 'chordwise'")
+    ratios = [float(r) for r in ratios]
+    for r in ratios:
+        designs.check_in_range("ratio (L_r/L or W_r/W)", r, 0.0, 1.0)
+    return run_tasks([(kind, family, r, fly_kwargs) for r in ratios], processes, progress)
+
+
+def design_map(lams, wrs, *, processes: int | None = None, progress=None,
+               **fly_kwargs) -> pd.DataFrame:
+    """Range over a grid of (L_r/L, W_r/W) for tip-flexible wings with a thick middle."""
+    tasks = [("map", float(a), float(b), fly_kwargs) for a in lams for b in wrs]
+    return run_tasks(tasks, processes, progress)
 
 
 def ratios_grid(n: int = 40, lo: float = 0.025, hi: float = 1.0) -> list:

@@ -66,10 +66,12 @@ HINGE_TERMS = ("derived", "printed")
 
 
 def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
-           n_quad: int = N_QUAD, stiffness_factor: float = 1.0, hinge_terms: str = "derived"):
+           n_quad: int = N_QUAD, stiffness_factor: float = 1.0, hinge_terms: str = "derived",
+           I: float | None = None):
     """Parameter tuple of :func:`rhs` for a spanwise design.
 
     ``stiffness_factor`` multiplies the hinge stiffness K (for the rigid-limit checks).
+    ``I`` overrides the wing's tumbling inertia (a chordwise layout of the rigid part).
     ``hinge_terms="printed"`` replaces the derived inertial and centrifugal hinge moments by
     the paper's printed ones (lab-vertical acceleration, no cos(gamma), and the printed mass
     factor of the flexible middle's centrifugal moment), to show what they change.
@@ -86,7 +88,7 @@ def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
         raise ValueError(f"ratio = {wing.ratio!r}: a wing with no flexible part has no hinge; "
                          "the allowed range is (0, 1) (use the rigid model at 1)")
     paper = paper or wing.paper
-    m, I, kF, kR, kT, kD, g, coef = rigid.params(wing, paper, form)
+    m, I, kF, kR, kT, kD, g, coef = rigid.params(wing, paper, form, I)
     rho, W = paper.materials.rho, wing.W
     # length of the middle pane (uniform wind) and of each moving pane
     L_mid, span = (wing.L_r, wing.L_f / 2) if wing.family == "flexible_tips" else (0.0, wing.L / 2)
