@@ -10,6 +10,10 @@ parts:
       - file: rigid
       - file: spanwise
       - file: chordwise
+  - caption: Stiffness and flow
+    chapters:
+      - file: stiffness
+      - file: tunnel
   - caption: Reference
     chapters:
       - file: notes

@@ -92,14 +92,36 @@ def coefficients(alpha, paper: Paper = PAPER, form: str | None = None, cd0: floa
     return c_L, c_D
 
 
-def vector_coefficient_function(paper: Paper = PAPER, form: str | None = None):
+def induced_drag_factor(paper: Paper = PAPER) -> float:
+    """1 / (pi AR) with AR = L / W: the induced drag c_L^2 / (pi AR) of an elliptic wing."""
+    return paper.planform.W / (math.pi * paper.planform.L)
+
+
+def _with_induced_cut(f, cut: float, paper: Paper):
+    """Wrap ``f`` so that c_D loses ``cut`` of the induced drag c_L^2/(pi AR)."""
+    if cut == 0.0:
+        return f
+    if not (0.0 <= cut < 1.0):
+        raise ValueError(f"induced_drag_cut = {cut!r} is outside the allowed range [0, 1)")
+    k = cut * induced_drag_factor(paper)
+
+    def g(alpha):
+        c_L, c_D = f(alpha)
+        return c_L, c_D - k * c_L * c_L
+    return g
+
+
+def vector_coefficient_function(paper: Paper = PAPER, form: str | None = None,
+                                induced_cut: float = 0.0):
     """``alpha array -> (c_L, c_D)`` with the constants bound once (for blade elements)."""
     form = check_form(form or paper.assumptions.coefficient_form)
     cd0 = C_D0(paper)
-    return lambda alpha: coefficients(alpha, paper, form, cd0)
+    return _with_induced_cut(lambda alpha: coefficients(alpha, paper, form, cd0), induced_cut,
+                             paper)
 
 
-def coefficient_function(paper: Paper = PAPER, form: str | None = None):
+def coefficient_function(paper: Paper = PAPER, form: str | None = None,
+                         induced_cut: float = 0.0):
     """A fast scalar ``alpha -> (c_L, c_D)`` closure for the integrators (math, not numpy)."""
     form = check_form(form or paper.assumptions.coefficient_form)
     C_L, C_D, cd0 = paper.aero.C_L, paper.aero.C_D, C_D0(paper)
@@ -118,4 +140,4 @@ def coefficient_function(paper: Paper = PAPER, form: str | None = None):
         def f(al):
             s_, c_ = sin(al), cos(al)
             return k * s_ * c_ * abs(c_), cd0 * c_ * c_ + C_D * s_ * s_
-    return f
+    return _with_induced_cut(f, induced_cut, paper)

@@ -112,13 +112,13 @@ def quoted(claim_id: str) -> float:
 def _namespace():
     import numpy as np
 
-    from . import aero, designs, metrics, models, panes, scaling, simulate, studies
+    from . import aero, designs, metrics, models, panes, scaling, simulate, stiffness, studies
     from .constants import PAPER
     from .models import articulated, rigid  # noqa: F401 - reachable as models.*
 
     return {"np": np, "math": math, "aero": aero, "designs": designs, "scaling": scaling,
             "simulate": simulate, "metrics": metrics, "studies": studies, "panes": panes,
-            "models": models, "PAPER": PAPER}
+            "models": models, "stiffness": stiffness, "PAPER": PAPER}
 
 
 def compute(c: Claim) -> float | None:

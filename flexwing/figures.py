@@ -547,3 +547,60 @@ def design_map_figure(df, best: dict):
     ax.legend(fontsize=7.5, loc="lower left")
     ax.grid(False)
     return fig
+
+
+# ------------------------------------------------------------------------- stiffness, tunnel
+def oscillograms(lengths, zeta0: float):
+    """The oscillogram figure's predicted curves: tip deflection of the one-hinge model."""
+    from . import stiffness
+
+    fig, axes = plt.subplots(1, len(lengths), figsize=(10, 3.0), sharey=True)
+    for ax, L_hat in zip(np.atleast_1d(axes), lengths, strict=True):
+        t, zeta = stiffness.relax(L_hat, zeta0, t_end=0.4)
+        ax.plot(t, zeta * 1e3, color=COLORS["flexible_tips"], lw=1.4,
+                label="one-hinge model (K = 4EJ/L̂, k_s = 4.5e-5 L̂)")
+        f_b = stiffness.beam_frequency(L_hat)
+        ax.set_title(f"L̂ = L_f/2 = {L_hat * 1e3:g} mm; beam theory f_n = {f_b:.1f} Hz")
+        ax.set_xlabel("t (s)")
+        ax.axhline(0, color="k", lw=0.6)
+    np.atleast_1d(axes)[0].set_ylabel("tip deflection ζ (mm)")
+    np.atleast_1d(axes)[0].legend(fontsize=7.5, loc="upper right")
+    return fig
+
+
+def circulation_curves():
+    """Figure 5(c)'s curves: the master curve, the 10-30 % band and the 15 % curve."""
+    from . import tunnel
+
+    lo, hi = claims.quoted("tunnel.alpha_range")
+    al = np.radians(np.linspace(lo, hi, 100))
+    d_lo, d_hi = tunnel.deficit_band()
+    ref = claims.quoted("tunnel.deficit_reference") / 100
+    master = tunnel.master_curve(al)
+    fig, ax = plt.subplots(figsize=(5.6, 3.5))
+    ax.plot(np.degrees(al), master, color="k",
+            label=f"master curve Γ/(VW) = {claims.quoted('tunnel.master'):g} sin α (weak flutter)")
+    ax.fill_between(np.degrees(al), (1 - d_hi) * master, (1 - d_lo) * master,
+                    color=COLORS["flexible_tips"], alpha=0.2,
+                    label=f"{d_lo:.0%}-{d_hi:.0%} below it (strong flutter, quoted)")
+    ax.plot(np.degrees(al), (1 - ref) * master, "--", color=COLORS["flexible_tips"],
+            label=f"{ref:.0%} deficit (the paper's reference curve)")
+    ax.set_xlabel("angle of attack α (deg)")
+    ax.set_ylabel("Γ / (V W)")
+    ax.set_ylim(0, None)
+    ax.legend(fontsize=7.5, loc="upper left")
+    return fig
+
+
+def flutter_extension_figure(df, control_range: float):
+    """Range of tip-flexible wings with and without the tip-flutter extension."""
+    fig, ax = plt.subplots(figsize=(5.8, 3.6))
+    ax.plot(df["L_r/L"], df["range, model (m)"], "o-", ms=3, color=COLORS["flexible_tips"],
+            label="articulated model (the paper's)")
+    ax.plot(df["L_r/L"], df["range, with extension (m)"], "s--", ms=3, color="k",
+            label="with flutter-reduced induced drag (flexwing's extension)")
+    ax.axhline(control_range, color=COLORS["control"], lw=0.8, ls=":", label="rigid control")
+    ax.set_xlabel(r"$L_r/L$")
+    ax.set_ylabel("range from H (m)")
+    ax.legend(fontsize=7.5, loc="lower right")
+    return fig

@@ -210,14 +210,15 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
         I: float | None = None, rtol: float = RTOL, atol=None, dt_out: float = DT_OUT,
         t_max: float = 30.0, require_landing: bool = True, model: str | None = None,
         n_quad: int = articulated.N_QUAD, stiffness_factor: float = 1.0,
-        hinge_terms: str = "derived") -> Flight:
+        hinge_terms: str = "derived", induced_drag_cut: float = 0.0) -> Flight:
     """Fly ``wing`` from release until it has fallen ``H``.
 
     ``H`` defaults to :func:`release_height`; ``paper`` to the wing's constants; ``form`` to
     ``Assumptions.coefficient_form``; ``I`` overrides the wing's moment of inertia.
     ``model`` defaults to the articulated model for spanwise designs with a flexible part and to
     the rigid model otherwise; ``n_quad``, ``stiffness_factor`` and ``hinge_terms`` go to the
-    articulated model. ``atol`` defaults to the model's ``ATOL`` (per state).
+    articulated model, and so does ``induced_drag_cut`` (the wind-tunnel chapter's
+    extension). ``atol`` defaults to the model's ``ATOL`` (per state).
     """
     paper = paper or wing.paper
     H = release_height() if H is None else check_positive("H", H)
@@ -228,7 +229,8 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
     else:
         mod = articulated
         p = articulated.params(wing, paper, form, n_quad=n_quad, I=I,
-                               stiffness_factor=stiffness_factor, hinge_terms=hinge_terms)
+                               stiffness_factor=stiffness_factor, hinge_terms=hinge_terms,
+                               induced_drag_cut=induced_drag_cut)
         y0 = articulated.initial_state(paper)
     atol = np.array(mod.ATOL) if atol is None else atol
     t, Y, landed = integrate(mod.rhs, y0, p, H=H, t_max=t_max, rtol=rtol, atol=atol,
@@ -239,5 +241,6 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
     meta = {"model": name, "form": form or paper.assumptions.coefficient_form, "I": p[1],
             "rtol": rtol, "atol": tuple(float(a) for a in np.atleast_1d(atol))}
     if name == "articulated":
-        meta.update(n_quad=n_quad, stiffness_factor=stiffness_factor, hinge_terms=hinge_terms)
+        meta.update(n_quad=n_quad, stiffness_factor=stiffness_factor, hinge_terms=hinge_terms,
+                    induced_drag_cut=induced_drag_cut)
     return Flight(wing, frame(t, Y, p, mod), H, landed, meta)

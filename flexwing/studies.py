@@ -412,3 +412,62 @@ def best_design() -> dict:
 
 def best_design_gain() -> float:
     return best_design()["range"] / control_flight().range
+
+
+# ------------------------------------------------------------------------- stiffness, tunnel
+OSCILLOGRAM_LENGTHS = (30e-3, 57.5e-3)  # m, the two flexible parts of the oscillogram figure
+OSCILLOGRAM_ZETA0 = 15e-3  # m, their initial tip deflection
+
+
+def printed_beam_frequency_ratio() -> float:
+    """f_n with the printed section A = h W over f_n with the bending sheet's A = h_f W."""
+    mat = PAPER.materials
+    return math.sqrt(mat.h_f / mat.h)
+
+
+EXTENSION_GRID = tuple(round(0.05 * k, 2) for k in range(1, 20))
+
+
+@persistent
+def flutter_extension(ratios=EXTENSION_GRID):
+    """Range of tip-flexible wings with and without the tip-flutter extension."""
+    import pandas as pd
+
+    from .tunnel import extension_row
+
+    return pd.DataFrame([extension_row(r) for r in ratios])
+
+
+def flutter_extension_best_gain() -> float:
+    """Best range with the extension over the control's range."""
+    df = flutter_extension()
+    return float(df["range, with extension (m)"].max() / control_flight().range)
+
+
+def bent_wing_forces(ratio: float = 0.5, alpha_deg: float = 30.0, V: float = 1.8,
+                     gammas_deg=(-30, -20, -10, 0, 10, 20, 30)):
+    """Quasi-steady drag and lift of a tip-flexible wing held at angle of attack alpha in a
+    wind V, with its tips deflected by gamma (no motion): what planform reduction and
+    reconfiguration do in the model."""
+    import numpy as np
+    import pandas as pd
+
+    from .models import articulated
+
+    wing = designs.flexible_tips(ratio)
+    p = articulated.params(wing)
+    m, g = p[0], p[6]
+    a = math.radians(alpha_deg)
+    rows = []
+    for gd in gammas_deg:
+        # wing moving at V along +x, pitched nose-up by alpha
+        y = [0.0, 0.0, V, 0.0, a, 0.0, math.radians(gd), 0.0]  # nose up: lift up
+        d = articulated.rhs(0.0, y, p)
+        F = m * np.array([d[2], d[3] + g])  # aerodynamic force (lab)
+        drag, lift = -F[0], F[1]
+        rows.append({"gamma (deg)": gd, "drag (mN)": drag * 1e3, "lift (mN)": lift * 1e3,
+                     "lift / drag": lift / drag})
+    df = pd.DataFrame(rows)
+    flat = df[df["gamma (deg)"] == 0].iloc[0]
+    df["drag / flat"] = df["drag (mN)"] / flat["drag (mN)"]
+    return df

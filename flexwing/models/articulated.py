@@ -51,7 +51,7 @@ import math
 
 import numpy as np
 
-from ..aero import vector_coefficient_function
+from ..aero import coefficient_function, vector_coefficient_function
 from ..constants import Paper
 from ..designs import SPANWISE, Wing, check_positive
 from . import rigid
@@ -67,11 +67,13 @@ HINGE_TERMS = ("derived", "printed")
 
 def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
            n_quad: int = N_QUAD, stiffness_factor: float = 1.0, hinge_terms: str = "derived",
-           I: float | None = None):
+           I: float | None = None, induced_drag_cut: float = 0.0):
     """Parameter tuple of :func:`rhs` for a spanwise design.
 
     ``stiffness_factor`` multiplies the hinge stiffness K (for the rigid-limit checks).
     ``I`` overrides the wing's tumbling inertia (a chordwise layout of the rigid part).
+    ``induced_drag_cut`` removes that fraction of the induced drag c_L^2/(pi AR) from every
+    section's c_D (the tip-flutter extension of the wind-tunnel chapter; 0 is the paper's model).
     ``hinge_terms="printed"`` replaces the derived inertial and centrifugal hinge moments by
     the paper's printed ones (lab-vertical acceleration, no cos(gamma), and the printed mass
     factor of the flexible middle's centrifugal moment), to show what they change.
@@ -88,7 +90,8 @@ def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
         raise ValueError(f"ratio = {wing.ratio!r}: a wing with no flexible part has no hinge; "
                          "the allowed range is (0, 1) (use the rigid model at 1)")
     paper = paper or wing.paper
-    m, I, kF, kR, kT, kD, g, coef = rigid.params(wing, paper, form, I)
+    m, I, kF, kR, kT, kD, g, _ = rigid.params(wing, paper, form, I)
+    coef = coefficient_function(paper, form, induced_drag_cut)
     rho, W = paper.materials.rho, wing.W
     # length of the middle pane (uniform wind) and of each moving pane
     L_mid, span = (wing.L_r, wing.L_f / 2) if wing.family == "flexible_tips" else (0.0, wing.L / 2)
@@ -106,9 +109,9 @@ def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
         from ..panes import printed_centrifugal_coefficient
 
         C_c, printed = printed_centrifugal_coefficient(wing), True
-    return (m, I, rho * W / 2, kR, paper.aero.e * W, kD, g, coef,
-            vector_coefficient_function(paper, form), L_mid, s_k, w_k, I_x, wing.S_x, K, k_s,
-            C_c, printed)
+    coef_v = vector_coefficient_function(paper, form, induced_drag_cut)
+    return (m, I, rho * W / 2, kR, paper.aero.e * W, kD, g, coef, coef_v, L_mid, s_k, w_k, I_x,
+            wing.S_x, K, k_s, C_c, printed)
 
 
 def rhs(t, y, p):

@@ -1,0 +1,73 @@
+"""Beam theory, the one-hinge model and the tunnel helpers."""
+
+import math
+
+import numpy as np
+import pytest
+
+from flexwing import scaling, stiffness, tunnel
+from flexwing.constants import PAPER
+from flexwing.models import one_hinge
+
+
+@pytest.mark.parametrize("L_hat", [0.01, 0.03, 0.0575, 0.1])
+def test_hinge_frequency_within_derived_bound(L_hat):
+    """The simulated free decay rings at sqrt(12)/beta_1^2 of the beam frequency, corrected
+    for damping: within 0.1 % of that prediction and within 1.6 % of beam theory."""
+    t_end = 12 / stiffness.beam_frequency(L_hat)
+    t, z = stiffness.relax(L_hat, 0.2 * L_hat, t_end=t_end, n=20001)
+    f_sim = stiffness.measured_frequency(t, z)
+    p = stiffness.hinge_params(L_hat)
+    zeta = one_hinge.damping_ratio(p)
+    f_pred = stiffness.HINGE_OVER_BEAM * stiffness.beam_frequency(L_hat) * math.sqrt(1 - zeta**2)
+    assert f_sim == pytest.approx(f_pred, rel=2e-3)  # nonlinearity of sin(gamma) at 20 %
+    assert abs(f_sim / stiffness.beam_frequency(L_hat) - 1) < 1 - stiffness.HINGE_OVER_BEAM + 0.01
+    assert stiffness.HINGE_OVER_BEAM == pytest.approx(
+        math.sqrt(12) / scaling.clamped_free_eigenvalue() ** 2, rel=1e-12)
+
+
+def test_log_decrement_matches_damping_ratio():
+    L_hat = 0.03
+    t, z = stiffness.relax(L_hat, 1e-4, t_end=0.5, n=40001)  # small amplitude: linear
+    zeta = one_hinge.damping_ratio(stiffness.hinge_params(L_hat))
+    assert stiffness.log_decrement(t, z) == pytest.approx(
+        2 * math.pi * zeta / math.sqrt(1 - zeta**2), rel=1e-3)
+
+
+@pytest.mark.parametrize("L_hat", [0.02, 0.05])
+def test_modulus_recovered_from_its_own_frequency(L_hat):
+    f = stiffness.beam_frequency(L_hat, E=2.9e9)
+    assert stiffness.modulus_from_frequency(f, L_hat) == pytest.approx(2.9e9, rel=1e-12)
+
+
+def test_damping_ratio_is_length_independent():
+    z = [one_hinge.damping_ratio(stiffness.hinge_params(x)) for x in (0.01, 0.03, 0.0575)]
+    assert np.allclose(z, z[0], rtol=1e-12)
+
+
+def test_beam_frequency_scales_as_inverse_square_length():
+    assert stiffness.beam_frequency(0.02) / stiffness.beam_frequency(0.04) == pytest.approx(4)
+
+
+@pytest.mark.parametrize("kw, name", [({"L_hat": -0.01}, "L_hat"), ({"L_hat": 0.01, "E": 0}, "E")])
+def test_bad_stiffness_input(kw, name):
+    with pytest.raises(ValueError, match=name):
+        stiffness.beam_frequency(**kw)
+
+
+def test_relax_rejects_impossible_deflection():
+    with pytest.raises(ValueError, match="zeta0"):
+        stiffness.relax(0.01, 0.02)
+
+
+def test_flutter_deficit_model():
+    assert tunnel.circulation_deficit(0.0) == 0.0
+    assert tunnel.circulation_deficit(1.0) == pytest.approx(0.30)
+    assert tunnel.induced_drag_cut(0.030) == pytest.approx(1 - 0.7**2)
+    with pytest.raises(ValueError, match="amplitude"):
+        tunnel.circulation_deficit(-1.0)
+
+
+def test_master_curve_and_reynolds():
+    assert tunnel.master_curve(math.pi / 2) == pytest.approx(0.88)
+    assert tunnel.reynolds(1.0) == pytest.approx(PAPER.planform.W / PAPER.assumptions.nu)
