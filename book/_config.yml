@@ -5,7 +5,7 @@ author: the flexwing developers
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, "**.ipynb_checkpoints", README.md]
+exclude_patterns: [_build, _notebooks, _ext, "**.ipynb_checkpoints", README.md]
 
 execute:
   execute_notebooks: cache
@@ -37,9 +37,17 @@ latex:
     targetname: flexwing.tex
 
 sphinx:
+  local_extensions:
+    dedupe_js: _ext/
   extra_extensions:
     - sphinx-mathjax-offline
+    - sphinx.ext.autodoc
   config:
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    autodoc_default_options:
+      undoc-members: false
+
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true

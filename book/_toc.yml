@@ -17,4 +17,5 @@ parts:
   - caption: Reference
     chapters:
       - file: notes
+      - file: api
       - file: references

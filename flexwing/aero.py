@@ -13,7 +13,7 @@ Frames and angles (the wing tumbles in the vertical (x, z) plane, z up)::
     v = v (cos alpha x_hat + sin alpha z_hat),   alpha = atan2(v . z_hat, v . x_hat)
     v_perp = v rotated by +90 deg = (-v_z, v_x)
 
-Forces (per wing of span L and chord W):
+Forces (per wing of span L and chord W)::
 
     F_D = -(1/2) rho L W c_D(alpha) |v| v                      drag, along -v
     F_L = -(1/2) rho L W c_L(alpha) |v| v_perp                 translational lift
@@ -24,21 +24,21 @@ moving towards +x with backspin it would push the wing *down*. Kutta-Joukowski w
 circulation the spin induces gives lift *up* (the Magnus sense), so flexwing uses the sign
 above. With ``c_L = C_L sin 2 alpha`` the translational lift of a plate pitched nose-up is up.
 
-Torques about the spanwise axis (positive counter-clockwise):
+Torques about the spanwise axis (positive counter-clockwise)::
 
     T_L = -e W F_L(alpha),     F_L(alpha) = (1/2) rho L W c_L(alpha) v^2 (signed)
     T_D = mu rho L W^4 thetadot |thetadot|,     I thetaddot = T_L - T_D
 
 The printed torque ``e W F_L alpha/|alpha|`` leaves the sign rule open. flexwing's rule is the
 physical one: the centre of pressure lies ahead of mid-chord, so the lift torque turns the
-plate broadside to the flow (|alpha| grows towards 90 deg) whatever edge leads.
+plate broadside to the flow (abs(alpha) grows towards 90 deg) whatever edge leads.
 
 Coefficient curves (``FORMS``), each pi-periodic in alpha and with maxima C_L and C_D:
 
 * ``sinusoidal``:  c_L = C_L sin 2a,  c_D = C_D0 cos^2 a + C_D sin^2 a  (the default);
 * ``normal-force``: the force is normal to the plate, c_N = C_D sin a: c_L = (C_D/2) sin 2a
   (its maximum is tied to C_D/2, not C_L), c_D = C_D0 cos^2 a + C_D sin^2 a;
-* ``early-stall``: lift peaks at 35.3 deg, c_L = C_L sin 2a |cos a| / 0.7698, same c_D.
+* ``early-stall``: lift peaks at 35.3 deg, c_L = C_L sin 2a abs(cos a) / 0.7698, same c_D.
 
 C_D0 is the skin-friction floor at zero incidence (``Assumptions.C_D0_from_blasius``).
 """

@@ -25,3 +25,30 @@ def claims_table(ids, caption: str, name: str, columns=("id", "quote", "paper", 
     score = score.assign(verdict=score.apply(claims.format_verdict, axis=1))
     return figures.md_table(score[list(columns)],
                             caption + " " + figures.provenance(claims.evaluate), name)
+
+
+def live_slider(family: str = "flexible_tips"):
+    """In a live kernel, a slider over L_r/L that reruns one flight and redraws it against the
+    control. During the book build (``FLEXWING_BOOK_BUILD`` set) it does nothing, so the static
+    page carries no widget and needs no widget JavaScript."""
+    import os
+
+    if os.environ.get("FLEXWING_BOOK_BUILD"):
+        return None
+    import ipywidgets as widgets
+    import matplotlib.pyplot as plt
+
+    from . import designs, simulate
+
+    ctrl = simulate.fly(designs.control())
+
+    def show(ratio):
+        wing = designs.Wing(family, ratio) if ratio < 1 else designs.control()
+        f = simulate.fly(wing)
+        figures.spanwise_trajectories([f], ctrl)
+        plt.show()
+        print(f"{wing.name}: range {f.range:.3f} m (control {ctrl.range:.3f} m)")
+
+    slider = widgets.FloatSlider(min=0.05, max=1.0, step=0.025, value=0.5, description="L_r/L",
+                                 continuous_update=False)
+    return widgets.interact(show, ratio=slider)

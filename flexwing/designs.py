@@ -81,12 +81,9 @@ def check_positive(name: str, value: float) -> float:
 class Wing:
     """One wing of Table 1.
 
-    Parameters
-    ----------
-    family : one of ``FAMILIES``
-    ratio : lambda = L_r/L (spanwise families) or W_r/W (chordwise families), in (0, 1];
-        1 is the control wing in every family.
-    paper : the constants to use (default: the paper's).
+    ``family`` is one of ``FAMILIES``; ``ratio`` is lambda = L_r/L (spanwise families) or
+    W_r/W (chordwise families), in (0, 1], where 1 is the control wing in every family;
+    ``paper`` holds the constants to use (default: the paper's).
     """
 
     family: str = "control"
@@ -313,7 +310,7 @@ class Wing:
 
 def tips_with_thick_middle_I(lam: float, wr: float, paper: Paper = PAPER) -> float:
     """Moment of inertia (kg m^2) of a wing whose n extra sheets fill the block
-    |y| < L_r/2, |xi| < W_r/2 (flexible tips, thick middle), lam = L_r/L, wr = W_r/W.
+    abs(y) < L_r/2, abs(xi) < W_r/2 (flexible tips, thick middle), lam = L_r/L, wr = W_r/W.
 
     The block has thickness h_f (1 + n / (lam wr)); I = rho_eff [L h_f W^3 + (h_r - h_f) L_r
     W_r^3] / 12. At wr = 1 it is the flexible-tips family's I, at lam = 1 the thick-middle one.

@@ -604,3 +604,21 @@ def flutter_extension_figure(df, control_range: float):
     ax.set_ylabel("range from H (m)")
     ax.legend(fontsize=7.5, loc="lower right")
     return fig
+
+
+_ANIMATION_ICONS = {
+    "fa fa-minus": "−", "fa fa-plus": "+", "fa fa-fast-backward": "⏮", "fa fa-fast-forward": "⏭",
+    "fa fa-step-backward": "⏴|", "fa fa-step-forward": "|⏵", "fa fa-pause": "⏸",
+    "fa fa-play": "⏵", "fa fa-play fa-flip-horizontal": "⏴",
+}
+
+
+def animation_html(anim) -> str:
+    """``anim.to_jshtml()`` made self-contained: matplotlib's player links Font Awesome from a
+    CDN for its button icons, which an offline page cannot load; the icons become text."""
+    import re
+
+    html = anim.to_jshtml()
+    html = re.sub(r'<link rel="stylesheet"\s+href="https://maxcdn[^"]*">', "", html)
+    return re.sub(r'<i class="([^"]*)"></i>', lambda m: _ANIMATION_ICONS.get(m.group(1), "·"),
+                  html)

@@ -3,7 +3,7 @@
 Half-turns. The wing is edge-on (chord vertical) whenever theta = -90 deg + k 180 deg. Between two
 consecutive edge-on instants the wing has turned by exactly half a revolution; phase averages
 are taken over such whole half-turns, so that the periodic oscillation inside one turn does not
-bias them. For half-turn k (from t_k to t_{k+1}):
+bias them. For half-turn k (from t_k to t_{k+1})::
 
     beta_k  = atan(-(z_{k+1} - z_k) / (x_{k+1} - x_k))      descent angle
     V_k     = mean |v| over the half-turn                     translational speed

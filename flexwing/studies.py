@@ -78,7 +78,7 @@ def terminal(family: str = "control", ratio: float = 1.0, form: str | None = Non
 
 
 def control_peak_acceleration_over_g(paper: Paper = PAPER) -> float:
-    """Largest |dv/dt| of the control wing's flight, in units of g."""
+    """Largest abs(dv/dt) of the control wing's flight, in units of g."""
     return float(control_flight(paper=paper).df["acceleration"].max() / paper.materials.g)
 
 
@@ -355,7 +355,7 @@ def range_inertia_rank_correlation(family: str) -> float:
 
 
 def thick_edges_drop_ratio(split: float = 0.4) -> float:
-    """Mean |d range / d(W_r/W)| of the thick-edge wings below ``split`` over that above."""
+    """Mean abs(d range / d(W_r/W)) of the thick-edge wings below ``split`` over that above."""
     import numpy as np
 
     df = chordwise_sweep("thick_edges")

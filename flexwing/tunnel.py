@@ -15,7 +15,7 @@ circulation. flexwing assumes:
    d(A) = d_max min(1, A / A_max), with d_max = 30 % (the largest deficit quoted) reached at
    A_max = 30 mm (the top of the quoted flutter range at V = 2 m/s);
 3. the induced drag of every section then falls by 1 - (1 - d)^2;
-4. A is the tip-deflection amplitude L_f/2 |sin gamma| of the same design flown without the
+4. A is the tip-deflection amplitude L_f/2 abs(sin gamma) of the same design flown without the
    extension (one pass, so the drag change does not feed back on the flutter).
 
 Nothing in the extension is fitted to flight data.
@@ -82,7 +82,7 @@ def induced_drag_cut(amplitude: float) -> float:
 
 
 def tip_amplitude(flight) -> float:
-    """Tip-deflection amplitude L_f/2 |sin gamma| over the second half of a flight (m)."""
+    """Tip-deflection amplitude L_f/2 abs(sin gamma) over the second half of a flight (m)."""
     df = flight.df
     late = df["t"] >= df["t"].iloc[-1] / 2
     return float(flight.wing.L_f / 2 * np.abs(np.sin(df["gamma"][late])).max())

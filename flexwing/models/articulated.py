@@ -17,12 +17,12 @@ each see their own relative wind. Rotational lift and the dissipative torque are
 whole wing. The panes' inertia does not feed back into the body equations (the paper's model).
 
 Blade elements. A section of a moving pane at distance s from its hinge moves, relative to the
-air, with (derived in :mod:`flexwing.panes`)
+air, with (derived in :mod:`flexwing.panes`)::
 
     u_x = v . x_hat - thetadot s sin(gamma)          along the chord
     u_n = (v . z_hat) cos(gamma) + s gammadot        along the pane's normal n_hat
 
-and feels, per unit span, drag and lift as in :mod:`flexwing.aero` with alpha_r = atan2(u_n, u_x):
+and feels, per unit span, drag and lift as in :mod:`flexwing.aero` with alpha_r = atan2(u_n, u_x)::
 
     f = -(1/2) rho W |u| [c_D(alpha_r) (u_x, u_n) + c_L(alpha_r) (-u_n, u_x)]   in (x_hat, n_hat)
     torque density about the tumbling axis: -e W (1/2) rho W c_L(alpha_r) |u|^2

@@ -1,0 +1,7 @@
+"""``python -m flexwing``: see flexwing.cli."""
+
+import sys
+
+from .cli import main
+
+sys.exit(main())
