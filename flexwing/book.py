@@ -45,7 +45,7 @@ def live_slider(family: str = "flexible_tips"):
     def show(ratio):
         wing = designs.Wing(family, ratio) if ratio < 1 else designs.control()
         f = simulate.fly(wing)
-        figures.spanwise_trajectories([f], ctrl)
+        figures.trajectories([f], ctrl)
         plt.show()
         print(f"{wing.name}: range {f.range:.3f} m (control {ctrl.range:.3f} m)")
 

@@ -54,7 +54,7 @@ def _simulate(args) -> int:
     csv = args.out / f"{stem}.csv"
     flight.df.to_csv(csv, index=False)
     figures.apply_style()
-    fig = figures.spanwise_trajectories([flight], simulate.fly(designs.control(), H=flight.H)) \
+    fig = figures.trajectories([flight], simulate.fly(designs.control(), H=flight.H)) \
         if wing.family != "control" else figures.control_validation(flight)
     png = args.out / f"{stem}.png"
     fig.savefig(png)

@@ -95,7 +95,7 @@ class Assumptions:
         The layers' nominal mass rho_s (n+1) h_f L W is 1.18 g, but the paper's wings weigh
         1.30 g. flexwing keeps the measured mass for the dynamics and spreads it over the layers
         in proportion to their thickness (an effective sheet density m / (h L W)). The scaling
-        laws keep the paper's rho_s, as printed.
+        laws keep the paper's rho_s, as printed. Set it to "sheets" to fly the sheets' own mass.
     nu
         Kinematic viscosity of air at 20 C (m^2/s), a textbook value, used only for Reynolds
         numbers and the skin-friction floor of the drag curve.

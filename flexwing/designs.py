@@ -102,6 +102,7 @@ class Wing:
             check_positive(name, getattr(pl, name))
         for name in ("E", "rho_s", "h_f", "rho", "g"):
             check_positive(name, getattr(mat, name))
+        self.mass  # noqa: B018 - validates Assumptions.MASS_CLOSURE
         if not (isinstance(mat.n, int) and mat.n >= 0):
             raise ValueError(f"n = {mat.n!r} extra layers; the allowed range is integers >= 0")
 
@@ -162,8 +163,15 @@ class Wing:
     # --- mass -----------------------------------------------------------------------------
     @property
     def mass(self) -> float:
-        """Total mass (kg): the measured m of every wing (see MASS_CLOSURE)."""
-        return self.paper.planform.m
+        """Total mass (kg): the measured m ("measured-mass", the default) or the sheets' own
+        rho_s (n+1) h_f L W ("sheets"), as ``Assumptions.MASS_CLOSURE`` says."""
+        closure = self.paper.assumptions.MASS_CLOSURE
+        if closure == "measured-mass":
+            return self.paper.planform.m
+        if closure == "sheets":
+            return self.mass_from_layers
+        raise ValueError(f"MASS_CLOSURE = {closure!r}; the allowed values are "
+                         "'measured-mass', 'sheets'")
 
     @property
     def mass_from_layers(self) -> float:

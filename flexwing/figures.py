@@ -372,6 +372,15 @@ def animate_flight(flight, n_frames: int = 60):
     return anim
 
 
+def _shade_folded(ax, df, fam):
+    """Shade the ratios of a sweep whose hinge folded (the model left its range)."""
+    bad = df[df["status"] != "ok"]
+    if len(bad):
+        half = 0.5 * float(np.diff(np.sort(df["ratio"].unique())).min())
+        ax.axvspan(bad["ratio"].min() - half, bad["ratio"].max() + half, color=COLORS[fam],
+                   alpha=0.08, label="hinge folds (the model leaves its range)")
+
+
 def bending_direction_figure(sweeps_by_family):
     """Simulated lab-frame deflection at the horizontal instants against L_r/L, with the
     scaling law's predicted direction."""
@@ -385,10 +394,7 @@ def bending_direction_figure(sweeps_by_family):
         ax.plot(ok["ratio"], sign * 0.5, "_", ms=9, color=COLORS[fam], mew=2,
                 label=f"{designs.FAMILY_LABELS[fam]}: scaling predicts "
                       f"{'up' if sign.mean() > 0 else 'down'}")
-        bad = df[df["status"] != "ok"]
-        if len(bad):
-            ax.axvspan(bad["ratio"].min() - 0.0125, bad["ratio"].max() + 0.0125,
-                       color=COLORS[fam], alpha=0.08, label="hinge folds (model leaves its range)")
+        _shade_folded(ax, df, fam)
     ax.axhline(0, color="k", lw=0.8)
     ax.set_xlabel(r"$L_r/L$")
     ax.set_ylabel("mean lab deflection when horizontal (deg)")
@@ -396,19 +402,24 @@ def bending_direction_figure(sweeps_by_family):
     return fig
 
 
-def spanwise_trajectories(flights, control_flight):
-    """Figure 3(c) rebuilt: the most flexible wing of each family against the control."""
+def trajectories(flights, control_flight, show_inertia: bool = False):
+    """Trajectories of several flights against the control's (shared by Fig. 3c and 6a)."""
     fig, ax = plt.subplots(figsize=(5.6, 4.2))
     ax.plot(control_flight.df["x"], control_flight.df["z"], color=COLORS["control"],
-            label="control (rigid)")
+            label="control")
     for f in flights:
-        ax.plot(f.df["x"], f.df["z"], color=COLORS[f.wing.family],
-                label=f"{designs.FAMILY_LABELS[f.wing.family]}, L_r/L = {f.wing.ratio:g}")
+        extra = f", I* = {f.wing.I_star:.2f}" if show_inertia else ""
+        ax.plot(f.df["x"], f.df["z"], color=COLORS[f.wing.family], label=f.wing.name + extra)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
     ax.legend(fontsize=7.5)
     return fig
+
+
+def spanwise_trajectories(flights, control_flight):
+    """Figure 3(c) rebuilt: the most flexible wing of each family against the control."""
+    return trajectories(flights, control_flight)
 
 
 def spanwise_performance(sweeps_by_family, printed_by_family=None):
@@ -455,10 +466,7 @@ def hinge_frequency_figure(sweeps_by_family):
         ok = df[(df["status"] == "ok") & (df["ratio"] < 1)]
         ax.plot(ok["ratio"], ok["Omega_peak"], "x", ms=4, color=COLORS[fam],
                 label=f"{designs.FAMILY_LABELS[fam]}: simulated peak tumbling rate")
-        bad = df[df["status"] != "ok"]
-        if len(bad):
-            ax.axvspan(bad["ratio"].min() - 0.0125, bad["ratio"].max() + 0.0125,
-                       color=COLORS[fam], alpha=0.08, label="hinge folds in the model")
+        _shade_folded(ax, df, fam)
     lo, hi = claims.quoted("flight.Omega")
     ax.axhspan(lo, hi, color="k", alpha=0.07, label=f"Ω = {lo:g}-{hi:g} rad/s quoted in the text")
     ax.set_yscale("log")
@@ -471,18 +479,7 @@ def hinge_frequency_figure(sweeps_by_family):
 # ------------------------------------------------------------------------- chordwise layout
 def chordwise_trajectories(flights, control_flight):
     """Figure 6(a) rebuilt: a representative wing of each chordwise family and the control."""
-    fig, ax = plt.subplots(figsize=(5.6, 4.2))
-    ax.plot(control_flight.df["x"], control_flight.df["z"], color=COLORS["control"],
-            label="control")
-    for f in flights:
-        ax.plot(f.df["x"], f.df["z"], color=COLORS[f.wing.family],
-                label=f"{designs.FAMILY_LABELS[f.wing.family]}, W_r/W = {f.wing.ratio:g}, "
-                      f"I* = {f.wing.I_star:.2f}")
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("z (m)")
-    ax.legend(fontsize=7.5)
-    return fig
+    return trajectories(flights, control_flight, show_inertia=True)
 
 
 def range_vs_inertia(df):

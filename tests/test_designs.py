@@ -123,3 +123,17 @@ def test_nonphysical_constants_raise():
     bad = dataclasses.replace(PAPER, materials=dataclasses.replace(PAPER.materials, E=0.0))
     with pytest.raises(ValueError, match="E = 0.0"):
         designs.control(bad)
+
+
+def test_mass_closure_switch():
+    import dataclasses
+
+    sheets = dataclasses.replace(PAPER, assumptions=dataclasses.replace(
+        PAPER.assumptions, MASS_CLOSURE="sheets"))
+    w = designs.control(sheets)
+    assert w.mass == pytest.approx(w.mass_from_layers)
+    assert w.rho_eff == pytest.approx(PAPER.materials.rho_s)
+    bad = dataclasses.replace(PAPER, assumptions=dataclasses.replace(
+        PAPER.assumptions, MASS_CLOSURE="guess"))
+    with pytest.raises(ValueError, match="MASS_CLOSURE"):
+        designs.control(bad)
