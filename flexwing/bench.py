@@ -46,6 +46,16 @@ def main() -> None:
     print(f"spanwise sweep, {2 * len(grid)} flights on all cores: {t_par:.1f} s  [target <= 60 s]")
     print(f"  one at a time: {t_ser:.1f} s; ratio one-at-a-time / sweep = {t_ser / t_par:.2f}")
 
+    t0 = time.perf_counter()
+    n = 0
+    for fam in designs.CHORDWISE:
+        n += len(sweeps.sweep(fam, studies.CHORDWISE_GRID, kind="chordwise"))
+    print(f"chordwise sweep, {n} wings (flight from H + long fall each): "
+          f"{time.perf_counter() - t0:.1f} s  [target <= 20 s]")
+    t0 = time.perf_counter()
+    m = sweeps.design_map(studies.MAP_GRID, studies.MAP_GRID)
+    print(f"design map, {len(m)} designs: {time.perf_counter() - t0:.1f} s  [target <= 180 s]")
+
 
 if __name__ == "__main__":
     main()

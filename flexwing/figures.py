@@ -69,9 +69,9 @@ def design_table(spanwise_ratios=designs.TABLE1_SPANWISE_RATIOS,
     """Table 1 rebuilt: every derived column, in table units (mm, g, ...)."""
     wings = [designs.control()]
     for fam in designs.SPANWISE:
-        wings += [designs.FACTORIES[fam](r) for r in spanwise_ratios if r < 1]
+        wings += [designs.FACTORIES[fam](r) for r in spanwise_ratios]
     for fam in designs.CHORDWISE:
-        wings += [designs.FACTORIES[fam](r) for r in chordwise_ratios if r < 1]
+        wings += [designs.FACTORIES[fam](r) for r in chordwise_ratios]
     rows = []
     for w in wings:
         s = w.summary()

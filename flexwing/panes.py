@@ -185,3 +185,27 @@ def printed_centrifugal_coefficient(wing) -> float:
     vals = {sigma: wing.sigma_f, W: wing.W, L: wing.L, L_f: wing.L_f, lam: wing.ratio,
             n: PAPER.materials.n}
     return float(sp.simplify(expr).subs(vals))
+
+
+def aero_moment_ratio(family: str) -> float:
+    """Printed aerodynamic hinge moment over the derived s f_n, for a force density with both
+    a chordwise and a normal part (a symbolic identity; 1 when they agree)."""
+    f_x, f_n = sp.symbols("f_x f_n", real=True)
+    xh = sp.Matrix([1, 0, 0])
+    yh, zh = sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])
+    n_hat = -sp.sin(ga) * yh + sp.cos(ga) * zh
+    f = f_x * xh + f_n * n_hat
+    if family == "flexible_tips":  # printed: [s (cos g y + sin g z) x (f_L + f_D)] . x
+        printed = (s * (sp.cos(ga) * yh + sp.sin(ga) * zh)).cross(f).dot(xh)
+    elif family == "flexible_base":  # printed: s f_perp, f_perp the force normal to the pane
+        printed = s * f.dot(n_hat)
+    else:
+        raise ValueError(f"family = {family!r}; the allowed values are {FAMILIES}")
+    return float(sp.simplify(printed / (s * f_n)))
+
+
+def tip_deflection_ratio(gamma: float = 0.3) -> float:
+    """Printed zeta = (L_f/2) sin(gamma) over the height of the tip in the derived kinematics."""
+    k = kinematics()
+    tip = _to_state((k["r"] - k["r_c"]).dot(k["zh"]), k).subs({xi: 0, s: L_f / 2})
+    return float(sp.simplify((L_f / 2 * sp.sin(ga)) / tip).subs(ga, gamma))

@@ -97,7 +97,8 @@ def _run(task):
 
 def run_tasks(tasks, processes: int | None = None, progress=None) -> pd.DataFrame:
     """Run (kind, arg1, arg2, kwargs) tasks over ``processes`` workers, in order."""
-    processes = processes or os.cpu_count() or 1
+    if processes is None:
+        processes = os.cpu_count() or 1
     if not (isinstance(processes, int) and processes >= 1):
         raise ValueError(f"processes = {processes!r} is outside the allowed range >= 1")
     rows = []

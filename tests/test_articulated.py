@@ -128,3 +128,27 @@ def test_articulated_rejects_rigid_designs():
         articulated.params(designs.flexible_tips(1.0))
     with pytest.raises(ValueError, match="model"):
         simulate.fly(designs.control(), model="floppy")
+
+
+def test_transient_grows_with_inertia_in_the_angular_regime():
+    """Thick-edge wings (mass moved away from the axis): the transient lengthens with I."""
+    from scipy.stats import spearmanr
+
+    df = studies.chordwise_sweep("thick_edges")
+    ok = df[df["status"] == "ok"]
+    assert len(ok) >= 15
+    assert spearmanr(ok["I_star"], ok["transient"]).statistic > 0.9
+    assert ok.sort_values("I_star")["transient"].iloc[-1] > ok.sort_values(
+        "I_star")["transient"].iloc[0]
+
+
+def test_design_map_and_chordwise_bad_inputs():
+    with pytest.raises(ValueError, match="W_r/W"):
+        designs.tips_with_thick_middle_I(0.5, 0.0)
+    with pytest.raises(ValueError, match="kind"):
+        sweeps.sweep("thick_edges", [0.5], kind="guess")
+    with pytest.raises(ValueError, match="processes"):
+        sweeps.sweep("thick_edges", [0.5], processes=0)
+    # the combined layout reduces to each family at its edges
+    assert designs.tips_with_thick_middle_I(0.4, 1.0) == pytest.approx(designs.flexible_tips(0.4).I)
+    assert designs.tips_with_thick_middle_I(1.0, 0.3) == pytest.approx(designs.thick_middle(0.3).I)
