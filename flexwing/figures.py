@@ -14,7 +14,6 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from IPython.display import Markdown
 
 from . import aero, claims, designs, metrics, scaling, studies
 from .constants import PAPER
@@ -46,8 +45,10 @@ def provenance(func, **params) -> str:
     return f"Made by `{func.__module__}.{func.__qualname__}({args})`."
 
 
-def md_table(df: pd.DataFrame, caption: str, name: str, floatfmt: str = ".4g") -> Markdown:
-    """A numbered MyST table (``{table}`` directive) from a DataFrame."""
+def md_table(df: pd.DataFrame, caption: str, name: str, floatfmt: str = ".4g"):
+    """A numbered MyST table (``{table}`` directive) from a DataFrame, as IPython Markdown."""
+    from IPython.display import Markdown
+
     cols = list(df.columns)
     esc = lambda x: str(x).replace("|", "\\|")
     lines = ["| " + " | ".join(map(esc, cols)) + " |", "|" + "---|" * len(cols)]

@@ -31,3 +31,16 @@ def test_claims_prints_the_scorecard(capsys):
     assert cli.main(["claims", "--verdict", "input"]) == 0
     out = capsys.readouterr().out
     assert "design.rho_s" in out and "reproduced:" in out
+
+
+def test_live_slider_only_outside_the_book_build(monkeypatch):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from flexwing.book import live_slider
+
+    monkeypatch.setenv("FLEXWING_BOOK_BUILD", "1")
+    assert live_slider() is None
+    monkeypatch.delenv("FLEXWING_BOOK_BUILD")
+    w = live_slider("flexible_tips")
+    assert w is not None and w.widget.children[0].description == "L_r/L"
