@@ -66,8 +66,7 @@ def C_D0(paper: Paper = PAPER) -> float:
     mat = paper.materials
     if not paper.assumptions.C_D0_from_blasius or mat.rho == 0:
         return 0.0  # no air, no skin friction
-    V_g = math.sqrt(2 * mat.rho_s * mat.g * mat.h / mat.rho)
-    return 2 * 1.328 / math.sqrt(reynolds(V_g, paper))
+    return 2 * 1.328 / math.sqrt(reynolds(mat.V_g, paper))
 
 
 def check_form(form: str) -> str:
@@ -76,20 +75,32 @@ def check_form(form: str) -> str:
     return form
 
 
+#: Lift curve of each form: (amplitude taken from the paper's constants, shape in sin a, cos a).
+#: The builtin ``abs`` works on floats and numpy arrays alike, so this one table feeds both the
+#: scalar closure of the integrators and the array version of the blade elements.
+_LIFT = {
+    "sinusoidal": (lambda ae: ae.C_L, lambda s_, c_: 2 * s_ * c_),
+    "normal-force": (lambda ae: ae.C_D, lambda s_, c_: s_ * c_),
+    "early-stall": (lambda ae: ae.C_L, lambda s_, c_: 2 * s_ * c_ * abs(c_) / _EARLY_STALL_PEAK),
+}
+
+
+def _curves(paper: Paper, form: str | None, cd0: float | None, sin, cos):
+    """``alpha -> (c_L, c_D)`` built from ``sin`` and ``cos`` (math or numpy)."""
+    form = check_form(form or paper.assumptions.coefficient_form)
+    amplitude, shape = _LIFT[form]
+    C_Lf, C_D = amplitude(paper.aero), paper.aero.C_D
+    cd0 = C_D0(paper) if cd0 is None else cd0
+
+    def f(alpha):
+        s_, c_ = sin(alpha), cos(alpha)
+        return C_Lf * shape(s_, c_), cd0 * c_ * c_ + C_D * s_ * s_
+    return f
+
+
 def coefficients(alpha, paper: Paper = PAPER, form: str | None = None, cd0: float | None = None):
     """(c_L, c_D) at angle(s) of attack ``alpha`` (rad)."""
-    form = check_form(form or paper.assumptions.coefficient_form)
-    ae = paper.aero
-    cd0 = C_D0(paper) if cd0 is None else cd0
-    sa, ca = np.sin(alpha), np.cos(alpha)
-    c_D = cd0 * ca**2 + ae.C_D * sa**2
-    if form == "sinusoidal":
-        c_L = ae.C_L * 2 * sa * ca
-    elif form == "normal-force":
-        c_L = ae.C_D * sa * ca
-    else:
-        c_L = ae.C_L * 2 * sa * ca * np.abs(ca) / _EARLY_STALL_PEAK
-    return c_L, c_D
+    return _curves(paper, form, cd0, np.sin, np.cos)(alpha)
 
 
 def induced_drag_factor(paper: Paper = PAPER) -> float:
@@ -114,30 +125,10 @@ def _with_induced_cut(f, cut: float, paper: Paper):
 def vector_coefficient_function(paper: Paper = PAPER, form: str | None = None,
                                 induced_cut: float = 0.0):
     """``alpha array -> (c_L, c_D)`` with the constants bound once (for blade elements)."""
-    form = check_form(form or paper.assumptions.coefficient_form)
-    cd0 = C_D0(paper)
-    return _with_induced_cut(lambda alpha: coefficients(alpha, paper, form, cd0), induced_cut,
-                             paper)
+    return _with_induced_cut(_curves(paper, form, None, np.sin, np.cos), induced_cut, paper)
 
 
 def coefficient_function(paper: Paper = PAPER, form: str | None = None,
                          induced_cut: float = 0.0):
     """A fast scalar ``alpha -> (c_L, c_D)`` closure for the integrators (math, not numpy)."""
-    form = check_form(form or paper.assumptions.coefficient_form)
-    C_L, C_D, cd0 = paper.aero.C_L, paper.aero.C_D, C_D0(paper)
-    sin, cos = math.sin, math.cos
-    if form == "sinusoidal":
-        def f(al):
-            s_, c_ = sin(al), cos(al)
-            return 2 * C_L * s_ * c_, cd0 * c_ * c_ + C_D * s_ * s_
-    elif form == "normal-force":
-        def f(al):
-            s_, c_ = sin(al), cos(al)
-            return C_D * s_ * c_, cd0 * c_ * c_ + C_D * s_ * s_
-    else:
-        k = 2 * C_L / _EARLY_STALL_PEAK
-
-        def f(al):
-            s_, c_ = sin(al), cos(al)
-            return k * s_ * c_ * abs(c_), cd0 * c_ * c_ + C_D * s_ * s_
-    return _with_induced_cut(f, induced_cut, paper)
+    return _with_induced_cut(_curves(paper, form, None, math.sin, math.cos), induced_cut, paper)

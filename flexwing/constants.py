@@ -31,6 +31,12 @@ class Materials:
         """Thickness of the control wing, h = (n+1) h_f ("overall thickness h = 0.3 mm")."""
         return (self.n + 1) * self.h_f
 
+    @property
+    def V_g(self) -> float:
+        """Velocity scale sqrt(2 rho_s g h / rho) (m/s), as printed in Experimental Design
+        (derived in ``flexwing.scaling.derive_velocity_scale``; the tests check they agree)."""
+        return math.sqrt(2 * self.rho_s * self.g * self.h / self.rho)
+
 
 @dataclass(frozen=True)
 class Planform:

@@ -222,8 +222,7 @@ class Wing:
     @property
     def V_g(self) -> float:
         """Velocity scale sqrt(2 rho_s g h / rho) (m/s) (Experimental Design)."""
-        mat = self.paper.materials
-        return math.sqrt(2 * mat.rho_s * mat.g * mat.h / mat.rho)
+        return self.paper.materials.V_g
 
     @property
     def J(self) -> float:
@@ -265,36 +264,40 @@ class Wing:
         """Areal density of one sheet, rho_eff h_f (kg/m^2)."""
         return self.rho_eff * self.h_f
 
+    def pane_layout(self):
+        """Thickness along one moving pane, s from its hinge: ``[(s_start, s_end, t), ...]``.
+
+        Tips: one sheet over L_f/2. Flexible base: the half-wing from midspan, one sheet over
+        L_f/2, then the rigid part of thickness h_r out to L/2. Empty for wings without a hinge.
+        """
+        if self.family == "flexible_tips":
+            return [(0.0, self.L_f / 2, self.h_f)]
+        if self.family == "flexible_base":
+            return [(0.0, self.L_f / 2, self.h_f), (self.L_f / 2, self.L / 2, self.h_r)]
+        return []
+
+    def _pane_moment(self, k: int) -> float:
+        """integral s^k dm over one moving pane (chord W, density rho_eff)."""
+        return self.rho_eff * self.W * sum(t * (b ** (k + 1) - a ** (k + 1)) / (k + 1)
+                                           for a, b, t in self.pane_layout())
+
     @property
     def I_x(self) -> float:
-        """Moment of inertia of a moving pane about its hinge (kg m^2).
+        """Moment of inertia of a moving pane about its hinge, integral s^2 dm (kg m^2).
 
-        Tips: one outer pane of length L_f/2, ``sigma_f W (L_f/2)^3 / 3``. Flexible base: one
-        half-wing about the midspan hinge, the base sheet over L/2 plus the extra sheets over
-        the rigid part, ``sigma_f W [L^3 + (n/lambda)(L^3 - L_f^3)] / 24``. Zero otherwise.
+        Tips: ``sigma_f W (L_f/2)^3 / 3``. Flexible base (half-wing about midspan):
+        ``sigma_f W [L^3 + (n/lambda)(L^3 - L_f^3)] / 24``. Zero without a hinge.
         """
-        s, W, L, L_f = self.sigma_f, self.W, self.L, self.L_f
-        if self.family == "flexible_tips":
-            return s * W * (L_f / 2) ** 3 / 3
-        if self.family == "flexible_base":
-            n = self.paper.materials.n
-            return s * W * (L**3 + n / self.ratio * (L**3 - L_f**3)) / 24
-        return 0.0
+        return self._pane_moment(2)
 
     @property
     def S_x(self) -> float:
         """First moment of mass of a moving pane about its hinge, integral s dm (kg m).
 
         Tips: ``sigma_f W (L_f/2)^2 / 2``; flexible base: ``sigma_f W [L^2 + (n/lambda)(L^2 -
-        L_f^2)] / 8``; zero otherwise.
+        L_f^2)] / 8``; zero without a hinge.
         """
-        s, W, L, L_f = self.sigma_f, self.W, self.L, self.L_f
-        if self.family == "flexible_tips":
-            return s * W * (L_f / 2) ** 2 / 2
-        if self.family == "flexible_base":
-            n = self.paper.materials.n
-            return s * W * (L**2 + n / self.ratio * (L**2 - L_f**2)) / 8
-        return 0.0
+        return self._pane_moment(1)
 
     def summary(self) -> dict:
         """The derived columns of Table 1 and of the model-parameter table, in SI."""

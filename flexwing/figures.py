@@ -17,6 +17,7 @@ import pandas as pd
 
 from . import aero, claims, designs, metrics, scaling, studies
 from .constants import PAPER
+from .models import one_hinge
 
 COLORS = {
     "control": "0.15",
@@ -129,10 +130,9 @@ def moment_ratio_figure(paper_wings=designs.TABLE1_SPANWISE_RATIOS):
     fig, ax = plt.subplots(figsize=(5.6, 3.6))
     for fam, label in [("flexible_tips", "flexible tips (bend up, ∪)"),
                        ("flexible_base", "flexible base (bend down, ∩)")]:
-        f = sp_lambdify_ratio(fam)
-        ax.plot(lam, f(lam), color=COLORS[fam], label=label)
+        ax.plot(lam, moment_ratios(fam, lam), color=COLORS[fam], label=label)
         pts = [r for r in paper_wings if r < 1]
-        ax.plot(pts, f(np.array(pts)), "s", color=COLORS[fam], ms=5)
+        ax.plot(pts, moment_ratios(fam, pts), "s", color=COLORS[fam], ms=5)
     ax.axhline(1.0, color="k", lw=1, ls="--")
     ax.text(0.02, 1.04, "M_aero = M_inertia: bending flips", fontsize=8)
     ax.set_xlabel(r"flexion ratio $L_r/L$")
@@ -142,15 +142,9 @@ def moment_ratio_figure(paper_wings=designs.TABLE1_SPANWISE_RATIOS):
     return fig
 
 
-def sp_lambdify_ratio(family: str):
-    """A numpy function lambda -> M_aero/M_inertia (a = g, the paper's n)."""
-    import sympy as sp
-
-    expr = scaling.moment_ratio(family)
-    vals = scaling.symbol_values()
-    expr = expr.subs({k: v for k, v in vals.items() if k != scaling.lam})
-    f = sp.lambdify(scaling.lam, expr, "numpy")
-    return lambda x: np.broadcast_to(f(x), np.shape(x)).astype(float)
+def moment_ratios(family: str, lam) -> np.ndarray:
+    """M_aero/M_inertia at each lambda (a = g), through ``studies.moment_ratio``."""
+    return np.array([studies.moment_ratio(family, float(x)) for x in np.atleast_1d(lam)])
 
 
 def buckling_table() -> pd.DataFrame:
@@ -388,7 +382,7 @@ def bending_direction_figure(sweeps_by_family):
     fig, ax = plt.subplots(figsize=(6.2, 3.5))
     for fam, df in sweeps_by_family.items():
         ok = df[(df["status"] == "ok") & (df["ratio"] < 1)]
-        pred = sp_lambdify_ratio(fam)(ok["ratio"].to_numpy())
+        pred = moment_ratios(fam, ok["ratio"].to_numpy())
         ax.plot(ok["ratio"], ok["deflection"], "o-", ms=3.5, color=COLORS[fam],
                 label=f"{designs.FAMILY_LABELS[fam]}: simulated")
         sign = np.where(pred > 1, 1.0, -1.0)
@@ -462,7 +456,8 @@ def hinge_frequency_figure(sweeps_by_family):
     fig, ax = plt.subplots(figsize=(6.2, 3.5))
     lam = np.linspace(0.025, 0.975, 200)
     for fam, df in sweeps_by_family.items():
-        om_h = [studies.hinge_frequency(designs.Wing(fam, r)) for r in lam]
+        om_h = [one_hinge.natural_frequency((w.I_x, w.K, w.k_s))
+                for w in (designs.Wing(fam, r) for r in lam)]
         ax.plot(lam, om_h, color=COLORS[fam], label=f"{designs.FAMILY_LABELS[fam]}: √(K/I_x)")
         ok = df[(df["status"] == "ok") & (df["ratio"] < 1)]
         ax.plot(ok["ratio"], ok["Omega_peak"], "x", ms=4, color=COLORS[fam],

@@ -68,6 +68,12 @@ class Derivation:
     title: str
     steps: list = field(default_factory=list)
     result: sp.Expr | None = None
+    #: intermediate results some derivations expose (None where they do not apply)
+    general: sp.Expr | None = None  # Cy before one sheet's B is substituted
+    f_aero: sp.Expr | None = None  # force of the pressure on the flexible part
+    f_inertia: sp.Expr | None = None  # weight and inertia force on one sheet
+    m_aero: sp.Expr | None = None  # moments about the hinge
+    m_inertia: sp.Expr | None = None
 
     def step(self, text: str, lhs, rhs):
         self.steps.append((text, sp.Eq(lhs, rhs, evaluate=False)))
@@ -308,7 +314,7 @@ def symbol_values(paper: Paper = PAPER, **extra) -> dict:
         L: pl.L, W: pl.W, m: pl.m, St: sc.St, beta: sc.beta, beta0: sc.beta0,
         Delta_beta: abs(sc.beta - sc.beta0), a: sc.a_over_g * mat.g, J: pl.W * mat.h_f**3 / 12,
     }
-    vals[V_g] = math.sqrt(2 * mat.rho_s * mat.g * mat.h / mat.rho)
+    vals[V_g] = mat.V_g
     vals.update(extra)
     return vals
 

@@ -137,9 +137,10 @@ def _odeint(f, y0, ts, p, rtol, atol):
     return ys
 
 
-def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT, chunk=1.0,
-              z_index=1, vz_index=3, check=_check_state):
-    """Integrate ``rhs`` from ``y0`` until ``y[z_index] = -H``; returns (t, Y, landed)."""
+def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT, chunk=1.0):
+    """Integrate ``rhs`` from ``y0`` until ``y[1] = z = -H``; returns (t, Y, landed).
+
+    Every model's state starts [x, z, v_x, v_z, theta, thetadot, ...]."""
     check_positive("H", H)
     check_positive("t_max", t_max)
     check_positive("rtol", rtol)
@@ -152,12 +153,11 @@ def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT
     while t0 < t_max - 1e-12:
         ts = t0 + dt_out * np.arange(n_chunk + 1)
         ys = _odeint(rhs, y, ts, p, rtol, atol)
-        check(ts, ys, t0)
-        below = np.nonzero(ys[1:, z_index] <= -H)[0]
+        _check_state(ts, ys, t0)
+        below = np.nonzero(ys[1:, 1] <= -H)[0]
         if below.size:
             k = below[0] + 1
-            t_land = _landing_time(rhs, ts[k - 1], ts[k], ys[k - 1], ys[k], p, H, z_index,
-                                   vz_index)
+            t_land = _landing_time(ts[k - 1], ts[k], ys[k - 1], ys[k], H)
             y_land = _odeint(rhs, ys[k - 1], [ts[k - 1], t_land], p, rtol, atol)[-1]
             ts_all.append(np.append(ts[1:k], t_land))
             ys_all.append(np.vstack([ys[1:k], y_land]))
@@ -168,11 +168,11 @@ def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT
     return np.concatenate(ts_all), np.vstack(ys_all), False
 
 
-def _landing_time(rhs, t0, t1, y0, y1, p, H, zi, vi):
-    """Root of the cubic Hermite interpolant of z + H between two grid points."""
+def _landing_time(t0, t1, y0, y1, H):
+    """Root of the cubic Hermite interpolant of z + H (slopes v_z) between two grid points."""
     dt = t1 - t0
-    z0, z1 = y0[zi] + H, y1[zi] + H
-    d0, d1 = y0[vi] * dt, y1[vi] * dt
+    z0, z1 = y0[1] + H, y1[1] + H
+    d0, d1 = y0[3] * dt, y1[3] * dt
 
     def z(s):
         h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s

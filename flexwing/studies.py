@@ -79,7 +79,7 @@ def terminal(family: str = "control", ratio: float = 1.0, form: str | None = Non
 
 def control_peak_acceleration_over_g(paper: Paper = PAPER) -> float:
     """Largest abs(dv/dt) of the control wing's flight, in units of g."""
-    return float(control_flight(paper=paper).df["acceleration"].max() / paper.materials.g)
+    return rigid_summary(paper)["peak_acceleration_over_g"]
 
 
 def spanwise_I_star_spread(ratios=None) -> float:
@@ -123,11 +123,6 @@ def buckling_numbers(Omega: float | None = None, ratios=None, paper: Paper = PAP
 
 def max_buckling_number(Omega: float | None = None) -> float:
     return max(r["N_b"] for r in buckling_numbers(Omega, [i / 20 for i in range(1, 20)]))
-
-
-def printed_over_derived(key: str, derived, paper: Paper = PAPER, **extra) -> float:
-    """Ratio (printed expression) / (derived expression) at the paper's numbers."""
-    return scaling.evaluate_printed(key, paper, **extra) / scaling.evaluate(derived, paper, **extra)
 
 
 def release_height_spread() -> float:
@@ -255,11 +250,6 @@ def max_simulated_buckling_number() -> float:
             w = designs.Wing(fam, r["ratio"])
             best = max(best, scaling.evaluate(expr, Omega=r["Omega_peak"], ell=w.L_hat))
     return best
-
-
-def hinge_frequency(wing) -> float:
-    """Natural frequency sqrt(K / I_x) of a moving pane on its hinge (rad/s)."""
-    return math.sqrt(wing.K / wing.I_x)
 
 
 def fold_threshold(family: str = "flexible_base") -> float:

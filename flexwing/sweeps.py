@@ -139,8 +139,3 @@ def design_map(lams, wrs, *, processes: int | None = None, progress=None,
     """Range over a grid of (L_r/L, W_r/W) for tip-flexible wings with a thick middle."""
     tasks = [("map", float(a), float(b), fly_kwargs) for a in lams for b in wrs]
     return run_tasks(tasks, processes, progress)
-
-
-def ratios_grid(n: int = 40, lo: float = 0.025, hi: float = 1.0) -> list:
-    """n evenly spaced ratios from lo to hi (inclusive)."""
-    return [float(x) for x in np.linspace(lo, hi, n)]

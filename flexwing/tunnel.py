@@ -28,6 +28,7 @@ import math
 import numpy as np
 
 from . import claims, designs, simulate
+from .aero import reynolds  # noqa: F401 - the tunnel chapter reads it from here
 from .constants import PAPER, Paper
 
 MASTER_SLOPE_KEY = "tunnel.master"
@@ -42,11 +43,6 @@ def deficit_band():
     """(low, high) fractional deficit quoted for strong flutter (0.10, 0.30)."""
     lo, hi = claims.quoted("tunnel.deficit_band")
     return lo / 100, hi / 100
-
-
-def reynolds(V: float, paper: Paper = PAPER) -> float:
-    """Chord Reynolds number V W / nu."""
-    return V * paper.planform.W / paper.assumptions.nu
 
 
 def reynolds_table(paper: Paper = PAPER) -> list[dict]:
