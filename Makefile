@@ -115,7 +115,7 @@ pdf: $(STAMP)
 test: lint prefill test-py book
 
 test-py: $(STAMP)
-	MPLBACKEND=Agg $(BIN)/python -m pytest
+	MPLBACKEND=Agg $(BIN)/python -m pytest -n auto
 
 # Opens every page of the built book in headless Chromium (Debian's package, installed here
 # when missing) with the network off, at 1400 px and at a phone's 390 px, and runs axe-core on
