@@ -1,4 +1,4 @@
-"""The coupled articulated wing (issue 12): checked as mechanics, not only as code.
+"""The coupled articulated wing: checked as mechanics, not only as code.
 
 Each check can fail: dropping one coupling term from the generated equations (for instance
 the Coriolis term -4 I_x sin(gamma) cos(gamma) gammadot thetadot of the theta row) breaks the
@@ -6,15 +6,15 @@ angular-momentum test by orders of magnitude (see the chapter's "Verification" s
 """
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 import sympy as sp
 
 from flexwing import studies
+from flexwing.base import errors
 from flexwing.derive import multibody, panes
-from flexwing.flight import simulate
+from flexwing.flight import integration, release, simulate
 from flexwing.models import articulated, coupled, rigid
 from flexwing.paper import designs
 from flexwing.paper.constants import PAPER
@@ -23,7 +23,7 @@ CASES = [("flexible_tips", 0.3), ("flexible_base", 0.6)]
 
 
 def test_generated_code_equals_a_fresh_derivation():
-    path = Path(multibody.__file__).parent / multibody.GENERATED_PATH
+    path = multibody.GENERATED_PATH
     assert path.read_text() == multibody.generate_source()
 
 
@@ -123,9 +123,9 @@ def test_mirror_symmetry_of_a_coupled_flight():
     y0 = coupled.initial_state(w.paper)
     y0m = list(y0)
     y0m[4] = -math.pi / 2 - w.paper.release.epsilon
-    H = simulate.release_height()
-    _, Y1, _ = simulate.integrate(coupled.rhs, y0, p, H=H, atol=np.array(coupled.ATOL))
-    _, Y2, _ = simulate.integrate(coupled.rhs, y0m, p, H=H, atol=np.array(coupled.ATOL))
+    H = release.release_height()
+    _, Y1, _ = integration.integrate(coupled.rhs, y0, p, H=H, atol=np.array(coupled.ATOL))
+    _, Y2, _ = integration.integrate(coupled.rhs, y0m, p, H=H, atol=np.array(coupled.ATOL))
     n = min(len(Y1), len(Y2)) - 1
     assert np.abs(Y1[:n, 6]).max() > 0.05
     assert np.allclose(Y1[:n, 0], -Y2[:n, 0], atol=1e-5)
@@ -147,7 +147,7 @@ def test_compiled_callers_are_stamped_with_the_generated_code():
     disk cache of rhs is invalidated when the equations are regenerated)."""
     import hashlib
 
-    path = Path(multibody.__file__).parent / multibody.GENERATED_PATH
+    path = multibody.GENERATED_PATH
     assert hashlib.sha256(path.read_bytes()).hexdigest()[:12] == coupled.GENERATED_SHA
 
 
@@ -166,7 +166,7 @@ def test_compiled_and_reference_forms_agree():
 def test_a_fold_is_reported_as_a_fold():
     """Tips on a hinge far too weak for the tumbling (K / 50) fold; the error says so, and
     when."""
-    with pytest.raises(simulate.HingeFolded,
+    with pytest.raises(errors.HingeFolded,
                        match=r"^the hinge folded: \|gamma\| reached 90 deg at t = [0-9.]+ s"):
         simulate.fly(designs.flexible_tips(0.05), model="coupled", stiffness_factor=0.02)
 

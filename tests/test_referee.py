@@ -1,4 +1,4 @@
-"""The computations issue 15 added: buckling onset of the base wings, the hinge as flown, the
+"""A referee's questions: buckling onset of the base wings, the hinge as flown, the
 3.60 candidate and the two readings of the quoted descent angles."""
 
 import math
@@ -7,7 +7,7 @@ import pytest
 
 from flexwing import studies
 from flexwing.derive import scaling
-from flexwing.flight import simulate
+from flexwing.flight import release
 from flexwing.models import stiffness
 from flexwing.paper import designs
 from flexwing.paper.constants import PAPER
@@ -63,7 +63,7 @@ def test_release_angle_readings_are_consistent():
     """Reading A flies the control from H_glide + d, reading B from H_glide; the implied
     release-to-landing angles follow from the flights' own ranges."""
     r = studies.paper.release_angle_readings()
-    assert r["H_A"] == pytest.approx(simulate.release_height())
+    assert r["H_A"] == pytest.approx(release.release_height())
     assert math.tan(math.radians(r["release_to_landing_B"])) == pytest.approx(
         r["H_glide"] / r["range_B"])
     assert r["range_B"] < r["range_A"]
@@ -78,7 +78,7 @@ def test_sweep_summaries_on_a_synthetic_sweep(monkeypatch):
 
     span = pd.DataFrame({"ratio": [0.1, 0.2, 0.3, 1.0], "status": ["ok"] * 4,
                          "range": [0.1, 0.6, 0.7, 0.8], "deflection": [-1.0, 2.0, 5.0, 0.0]})
-    monkeypatch.setattr(studies, "spanwise_sweep", lambda fam, *a: span)
+    monkeypatch.setattr(studies.paper, "spanwise_sweep", lambda fam, *a: span)
     c = studies.paper.range_cliff("flexible_tips")
     assert (c["ratio_lo"], c["ratio_hi"]) == (0.1, 0.2)
     up = studies.paper.upward_base_deflection()
@@ -91,9 +91,10 @@ def test_sweep_summaries_on_a_synthetic_sweep(monkeypatch):
         "I_star": [0.9, 0.6, 0.4, 0.2, 0.3, 0.4],
         "transient": [1.0 + half, 1.0, 1.0, 0.65, 0.7, 1.0],
         "range": [0.5, 0.6, 0.8, 0.9, 0.85, 0.8]})
-    monkeypatch.setattr(studies, "chordwise_tumbling", lambda: chord)
-    monkeypatch.setattr(studies, "terminal", lambda *a: {"Omega": 30.0})
-    monkeypatch.setattr(studies, "control_flight", lambda *a: types.SimpleNamespace(range=0.8))
+    monkeypatch.setattr(studies.paper, "chordwise_tumbling", lambda: chord)
+    monkeypatch.setattr(studies.paper, "terminal_state", lambda *a: {"Omega": 30.0})
+    monkeypatch.setattr(studies.paper, "control_flight",
+                        lambda *a: types.SimpleNamespace(range=0.8))
     t = studies.paper.transient_summary()
     assert t["half_turn"] == pytest.approx(half)
     assert t["jump_max"] == pytest.approx((1.0 - 0.7) / half)

@@ -1,6 +1,6 @@
 r"""The fully coupled articulated wing, derived with ``sympy.physics.mechanics`` (Kane's method).
 
-flexwing's extension beyond the paper (issue 12): in the paper's articulated models the whole
+flexwing's extension beyond the paper: in the paper's articulated models the whole
 wing translates and tumbles as one rigid plate and the panes' inertia never acts back on it.
 Here the wing is a multibody system and every inertial coupling is kept.
 
@@ -48,10 +48,13 @@ prints them (common subexpressions eliminated) as plain Python that numba compil
 from __future__ import annotations
 
 import functools
+from pathlib import Path
 
 import sympy as sp
 from sympy.physics import mechanics as me
+from sympy.printing.pycode import pycode
 
+from flexwing.base.notation import latex
 from flexwing.derive import panes
 
 # ------------------------------------------------------------------------------- symbols
@@ -72,12 +75,6 @@ PARAMETERS = MASS_PARAMETERS + (y_0, g, K, k_s)
 x_s, z_s, theta, gamma, v_x, v_z, thetadot, gammadot = sp.symbols(
     "x z theta gamma v_x v_z thetadot gammadot", real=True)
 STATE_SYMBOLS = (x_s, z_s, v_x, v_z, theta, thetadot, gamma, gammadot)
-
-#: LaTeX names of the symbols (the paper's where it has one).
-LATEX_NAMES = {m_0: "m_0", J_0: "J_0", m_p: "m_p", S: "S", I_x: "I_x", J_p: "J_p",
-               y_0: "y_0", g: "g", K: "K", k_s: "k_s", s: "s", theta: r"\theta",
-               gamma: r"\gamma", v_x: "v_x", v_z: "v_z", thetadot: r"\dot\theta",
-               gammadot: r"\dot\gamma", x_s: "x", z_s: "z"}
 
 
 @functools.cache
@@ -166,11 +163,6 @@ def derive() -> dict:
             "com": tuple(sp.trigsimp(c) for c in com), "m": m_tot, "kane": kane}
 
 
-def inertia_about_axis() -> sp.Expr:
-    """The theta-theta entry of M written as I_0 + 2 I_x sin^2(gamma), I_0 = J_0 + 2 J_p."""
-    return derive()["M"][2, 2]
-
-
 # ---------------------------------------------------------------------- pane mass moments
 def pane_moments(family: str) -> dict:
     """m_p, S, I_x, J_p of one moving pane of ``family``, integrated over its layout (in the
@@ -232,8 +224,6 @@ import math
 
 
 def _emit(name: str, args, exprs, doc: str) -> str:
-    from sympy.printing.pycode import pycode
-
     reps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols("c"), optimizations=None)
     lines = [f"def {name}({', '.join(str(a) for a in args)}):", f'    """{doc}"""']
     for sym, e in reps:
@@ -268,16 +258,14 @@ def generate_source() -> str:
     return "\n\n".join(parts)
 
 
-GENERATED_PATH = "models/_coupled_generated.py"
+#: The generated module the coupled model imports (flexwing/models/_coupled_generated.py).
+GENERATED_PATH = Path(__file__).resolve().parents[1] / "models" / "_coupled_generated.py"
 
 
 def write_generated() -> str:
-    """Write :func:`generate_source` into flexwing/models/_coupled_generated.py."""
-    from pathlib import Path
-
-    path = Path(__file__).resolve().parent / GENERATED_PATH
-    path.write_text(generate_source())
-    return str(path)
+    """Write :func:`generate_source` into :data:`GENERATED_PATH`."""
+    GENERATED_PATH.write_text(generate_source())
+    return str(GENERATED_PATH)
 
 
 if __name__ == "__main__":
@@ -294,7 +282,6 @@ def _display(e):
 
 def _split_latex(lhs, rhs, per_line: int = 3) -> str:
     """``lhs = rhs`` as an aligned block, the terms of ``rhs`` ``per_line`` to a line."""
-    from flexwing.base.notation import latex
 
     opts = {"fold_func_brackets": True}
     terms = list(sp.Add.make_args(rhs))
@@ -313,7 +300,6 @@ def equations_latex() -> dict:
     """The coupled equations as LaTeX, printed from the derivation's sympy objects with the
     book's notation (``flexwing.base.notation``): keys "system", "mass_matrix", "forcing",
     "element_loads", "hinge_row", "theta_row", "angular_momentum"."""
-    from flexwing.base.notation import latex
 
     opts = {"fold_func_brackets": True}
     d = derive()

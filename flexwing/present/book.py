@@ -10,10 +10,18 @@ from __future__ import annotations
 
 import numbers
 import os
+import re
+
+import ipywidgets as widgets
+import matplotlib.pyplot as plt
+import pandas as pd
+from IPython.display import Markdown, Math, display
 
 from flexwing.base import formatting
-from flexwing.present import figures
-from flexwing.registry import claims
+from flexwing.flight import simulate
+from flexwing.paper import designs
+from flexwing.present import figures, findings, scorecard, tables
+from flexwing.registry import claims, derivations
 
 #: name -> value of everything glued in this kernel
 GLUED: dict = {}
@@ -61,7 +69,6 @@ def derivation(d, result: bool = True) -> None:
         :label: eq-<label>
         ```
     """
-    from IPython.display import Math, display
 
     display(Math(d.latex(result=False)))
     if result:
@@ -82,7 +89,6 @@ def glue_text(name: str, text: str) -> None:
 
 def glue_math(name: str, latex: str) -> None:
     """Glue a LaTeX string for a ``{glue:math}`` directive."""
-    from IPython.display import Math
 
     _glue(name, Math(latex))
 
@@ -90,15 +96,12 @@ def glue_math(name: str, latex: str) -> None:
 def claims_table(ids, caption: str, name: str):
     """The scorecard rows of ``ids`` as a numbered table (verdicts computed now), laid out as
     the claims scorecard: the claim in words, both values with units, a verdict badge."""
-    from IPython.display import Markdown
-
-    from flexwing.present import scorecard
 
     score = claims.evaluate([claims.get(i) for i in ids])
     body = scorecard.table_markdown(score, roles=None, see=False)
-    caption = figures.typeset(caption) + " " + figures.provenance(claims.evaluate)
+    caption = tables.typeset(caption) + " " + tables.provenance(claims.evaluate)
     if not os.environ.get("FLEXWING_BOOK_BUILD"):  # plain Jupyter: no MyST directive or role
-        return Markdown(f"**{figures._plain_roles(caption)}**\n\n{figures._plain_roles(body)}\n")
+        return Markdown(f"**{tables.plain_roles(caption)}**\n\n{tables.plain_roles(body)}\n")
     return Markdown(f":::{{table}} {caption}\n:name: {name}\n:align: left\n"
                     f":class: flexwing-claims\n\n{body}\n:::\n")
 
@@ -107,9 +110,6 @@ def derivations_table(caption: str, name: str):
     """The Derivations page's table: each derived result
     (:data:`flexwing.registry.derivations.RESULTS`)
     with its equation number, the paper's printed form and the verdict of its claim."""
-    import pandas as pd
-
-    from flexwing.registry import derivations
 
     results = derivations.RESULTS
     score = claims.evaluate([claims.get(r.claim) for r in results if r.claim])
@@ -126,7 +126,7 @@ def derivations_table(caption: str, name: str):
             verdict = f"{claims.format_verdict(c)} (`{r.claim}`)"
         rows.append({"Eq.": f"{{eq}}`eq-{r.label}`", "result and verdict":
                      f"{r.what}:<br>**{verdict}**", "derived and printed forms": forms})
-    return figures.md_table(pd.DataFrame(rows), caption + " " + figures.provenance(
+    return tables.md_table(pd.DataFrame(rows), caption + " " + tables.provenance(
         derivations_table), name)
 
 
@@ -134,15 +134,9 @@ def live_slider(family: str = "flexible_tips"):
     """In a live kernel, a slider over L_r/L that reruns one flight and redraws it against the
     control. During the book build (``FLEXWING_BOOK_BUILD`` set) it does nothing, so the static
     page carries no widget and needs no widget JavaScript."""
-    import os
 
     if os.environ.get("FLEXWING_BOOK_BUILD"):
         return None
-    import ipywidgets as widgets
-    import matplotlib.pyplot as plt
-
-    from flexwing.flight import simulate
-    from flexwing.paper import designs
 
     ctrl = simulate.fly(designs.control())
 
@@ -161,9 +155,6 @@ def live_slider(family: str = "flexible_tips"):
 def chapter_claims(chapter: str, score=None):
     """The scorecard rows (role claim) that ``chapter``'s own claims tables list (found by
     :func:`flexwing.present.scorecard.explained_in`), and the labels of those tables."""
-    import re
-
-    from flexwing.present import scorecard
 
     score = claims.evaluate() if score is None else score
     labels = set(re.findall(r"tbl-[a-z0-9-]+", (scorecard.BOOK / f"{chapter}.md").read_text()))
@@ -186,9 +177,6 @@ def finding_box(chapter: str):
     the verdict counts of the chapter's claims, how sure, and links to the evidence. Every
     chapter's box is made here, so all share one form; the words and numbers come from
     :data:`flexwing.present.findings.CHAPTERS` and the computed scorecard."""
-    from IPython.display import Markdown
-
-    from flexwing.present import findings
 
     score = claims.evaluate()
     mine, tables = chapter_claims(chapter, score)
@@ -203,5 +191,5 @@ def finding_box(chapter: str):
         fold = studies.paper.fold_threshold("flexible_base")
     body = findings.box_markdown(score, chapter, counts, fold, evidence=", ".join(links) + ".")
     if not os.environ.get("FLEXWING_BOOK_BUILD"):  # plain Jupyter: no MyST directive or role
-        return Markdown(figures._plain_roles(body).replace(" %s", ""))
+        return Markdown(tables.plain_roles(body).replace(" %s", ""))
     return Markdown(f":::{{admonition}} The finding\n:class: flexwing-finding\n\n{body}\n:::\n")

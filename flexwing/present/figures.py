@@ -21,8 +21,6 @@ the model's own geometry and state, never from the paper's pictures.
 from __future__ import annotations
 
 import math
-import os
-import re
 
 import matplotlib as mpl
 import matplotlib.pyplot as plt
@@ -30,13 +28,11 @@ import numpy as np
 import pandas as pd
 
 from flexwing import studies
-from flexwing.base import formatting
 from flexwing.derive import scaling
 from flexwing.flight import metrics
-from flexwing.models import aero, one_hinge
-from flexwing.paper import designs
+from flexwing.models import aero, articulated, one_hinge, stiffness
+from flexwing.paper import designs, quoted
 from flexwing.paper.constants import PAPER
-from flexwing.registry import claims
 
 #: Width of the figures in the book's text column and the resolution they are drawn at.
 #: Measured in Chromium on the built HTML (sphinx-book-theme 1.3) at a 1400 px window: the
@@ -134,94 +130,6 @@ def text_sizes(fig) -> list[float]:
     fig.canvas.draw()
     return [t.get_fontsize() for t in fig.findobj(mpl.text.Text)
             if t.get_visible() and t.get_text().strip()]
-
-
-def provenance(func, **params) -> str:
-    """One line for a caption: which flexwing function made the figure, with which parameters."""
-    args = ", ".join(f"{k}={v!r}" for k, v in params.items())
-    return f"Made by `{func.__module__}.{func.__qualname__}({args})`."
-
-
-#: Symbols as the data and the study code spell them, and as a reader sees them in a caption
-#: or a table header (the prose's typesetting). Whole names only; a name inside a literal
-#: (backticks) or already inside math is left alone.
-SYMBOLS_TYPESET = {
-    "(F_c/F_e)^(1/4)": r"$(F_c/F_e)^{1/4}$", "L_r/L": "$L_r/L$", "W_r/W": "$W_r/W$",
-    "L_hat": r"$\hat L$", "L_f/2": "$L_f/2$", "L_f": "$L_f$", "N_c": "$N_c$", "N_b": "$N_b$",
-    "k_s": "$k_s$", "h_f": "$h_f$", "rho_s": r"$\rho_s$", "V_g": "$V_g$", "I*": "$I^*$",
-    "τ_linear": r"$\tau_\mathrm{linear}$", "τ_angular": r"$\tau_\mathrm{angular}$",
-    "tau_linear": r"$\tau_\mathrm{linear}$", "tau_angular": r"$\tau_\mathrm{angular}$",
-    "f_beam": r"$f_\mathrm{beam}$", "f_hinge": r"$f_\mathrm{hinge}$",
-    "n_quad": "Gauss nodes per pane", "tau_0": r"$\tau_0$", "h_r": "$h_r$", "W_r": "$W_r$",
-    "I_x": "$I_x$", "C_D": "$C_D$", "C_L": "$C_L$", "C_R": "$C_R$",
-}
-_SYMBOL_RE = re.compile(
-    r"(`[^`]*`|\$[^$]*\$)|(?<![\w.])(" + "|".join(
-        re.escape(k) for k in sorted(SYMBOLS_TYPESET, key=len, reverse=True)) + r")(?![\w])")
-
-
-def _cell_text(v, sig: int) -> str:
-    return formatting.fmt(v, sig=sig, strip=True) if isinstance(v, float) else str(v)
-
-
-def _fold_constant_columns(df: pd.DataFrame) -> tuple[pd.DataFrame, list]:
-    """A table of three or more rows without the columns (other than its first) that hold one
-    value in every row, and those (column, value) pairs, which the caption then states once."""
-    if len(df) < 3:
-        return df, []
-    same = [(c, df[c].iloc[0]) for c in df.columns[1:]
-            if df[c].map(lambda v: repr(v)).nunique() == 1]
-    return df.drop(columns=[c for c, _ in same]), same
-
-
-def typeset(text: str) -> str:
-    """``text`` with the symbols of :data:`SYMBOLS_TYPESET` written as math ("L_r/L = 0.1" ->
-    "$L_r/L$ = 0.1"), outside literals and existing math."""
-    return _SYMBOL_RE.sub(lambda m: m.group(1) or SYMBOLS_TYPESET[m.group(2)], str(text))
-
-
-def md_table(df: pd.DataFrame, caption: str, name: str, sig: int = 4, compact: bool = False):
-    """A numbered MyST table (``{table}`` directive) from a DataFrame, as IPython Markdown.
-
-    Floats are written by :func:`flexwing.base.formatting.fmt` with ``sig`` significant figures
-    (trailing zeros dropped), so no cell shows ``1e+04`` or ``-0.00``. Symbols in the caption
-    and the headers are typeset (:func:`typeset`); a column that holds one value in every row
-    of a table of three or more rows is stated once in the caption instead. ``compact`` sets a table
-    of many columns or long identifiers in smaller type and padding
-    (CSS class ``flexwing-compact``), so that it fits the page's column instead of scrolling."""
-    from IPython.display import Markdown
-
-    df, same = _fold_constant_columns(df)
-    caption = typeset(caption)
-    if same:  # stated before the provenance line, which ends the caption
-        said = "In every row " + "; ".join(f"{typeset(c)} = {_cell_text(v, sig)}"
-                                           for c, v in same) + "."
-        head, made, tail = caption.partition(" Made by ")
-        caption = f"{head} {said}{made}{tail}"
-    cols = [typeset(c) for c in df.columns]
-    esc = lambda x: str(x).replace("|", "\\|")
-    lines = ["| " + " | ".join(map(esc, cols)) + " |", "|" + "---|" * len(cols)]
-    for _, row in df.iterrows():
-        cells = []
-        for v in row:
-            if isinstance(v, float):
-                cells.append(formatting.fmt(v, sig=sig, strip=True))
-            else:
-                cells.append(esc(v))
-        lines.append("| " + " | ".join(cells) + " |")
-    body = "\n".join(lines)
-    if not os.environ.get("FLEXWING_BOOK_BUILD"):  # plain Jupyter: no MyST directive or role
-        return Markdown(f"**{_plain_roles(caption)}**\n\n{_plain_roles(body)}\n")
-    cls = ":class: flexwing-compact\n" if compact else ""
-    return Markdown(f":::{{table}} {caption}\n:name: {name}\n:align: center\n{cls}\n{body}\n:::\n")
-
-
-def _plain_roles(text: str) -> str:
-    """MyST roles written as plain Markdown: {eq}`eq-x` -> eq-x, {doc}`t <p>` -> t."""
-    def one(m):
-        inner = re.match(r"^(.*?)\s*<([^>]+)>$", m.group(2))
-        return inner.group(1) if inner else m.group(2)
-    return re.sub(r"\{([a-z][a-z0-9:_-]*)\}`([^`]*)`", one, text)
 
 
 # ------------------------------------------------------------------------- wing designs
@@ -401,7 +309,7 @@ def time_scales_figure():
         xs = [designs.FACTORIES[fam](r).I_star for r in designs.TABLE1_CHORDWISE_RATIOS]
         ax.plot(xs, np.zeros_like(xs) + 0.005, "|", ms=12, color=COLORS[fam],
                 label=f"{FAMILY_WORDS[fam]} wings, $I^*$ as flexwing computes it")
-    I_paper = claims.quoted("table1.I_star")
+    I_paper = quoted.value("table1.I_star")
     ax.plot([I_paper], [0.005], **QUOTED_STYLE,
             label=f"control's $I^*$ = {I_paper:.2f} tabulated in the paper's Table 1")
     ax.set_xlabel(ISTAR_LABEL)
@@ -452,7 +360,7 @@ def control_validation(flight, every: float = 0.04):
         r = df.iloc[int(np.searchsorted(df["t"], t))]
         wing_outline(ax, r["x"], r["z"], r["theta"], W, color="k", lw=1.2)
     ax.plot([], [], color="k", lw=1.2, label=f"chord every {every * 1e3:.0f} ms")
-    quoted_range = claims.quoted("flight.control.range")
+    quoted_range = quoted.value("flight.control.range")
     ax.plot([quoted_range], [-flight.H], **QUOTED_STYLE,
             label=f"range quoted in the text ({quoted_range:g} m)")
     ax.set_aspect("equal")
@@ -461,7 +369,7 @@ def control_validation(flight, every: float = 0.04):
     ax.set_title("(a) trajectory")
     ax = axd["b"]
     ax.plot(df["t"], df["speed"], color=COLORS["model"], lw=2)
-    lo, hi = claims.quoted("flight.V")
+    lo, hi = quoted.value("flight.V")
     ax.axhspan(lo, hi, color="k", alpha=0.08, label=f"$V$ = {lo:g}–{hi:g} m/s quoted in the text")
     ax.set_ylabel("speed |v| (m/s)")
     ax.set_title("(b) speed and acceleration")
@@ -474,7 +382,7 @@ def control_validation(flight, every: float = 0.04):
     ax.tick_params(labelbottom=False)
     ax = axd["c"]
     ax.plot(df["t"], df["thetadot"], color=COLORS["model"], lw=2)
-    lo, hi = claims.quoted("flight.Omega")
+    lo, hi = quoted.value("flight.Omega")
     ax.axhspan(lo, hi, color="0.4", alpha=0.12,
                label=f"Ω = {lo:g}–{hi:g} rad/s quoted in the text")
     ax.sharex(axd["b"])
@@ -494,7 +402,7 @@ def half_turn_figure(flight, beta_terminal: float, transient: float):
     ax.axhspan(beta_terminal - 2, beta_terminal + 2, color=COLORS["thick_middle"], alpha=0.15,
                label="terminal β ± 2°")
     ax.axvline(transient, color="k", ls=":", lw=1, label=f"transient ends, t = {transient:.2f} s")
-    ax.axhline(claims.quoted("flight.control.beta"), color="k", lw=0.8, ls="--",
+    ax.axhline(quoted.value("flight.control.beta"), color="k", lw=0.8, ls="--",
                label="β = 43° quoted in the text")
     ax.set_xlabel(T_LABEL)
     ax.set_ylabel("descent angle β (deg)")
@@ -557,7 +465,6 @@ def pane_idealization(gamma_deg: float = 18.0, ratio: float = 0.5, exaggerate: f
     deflected by γ (exaggerated) and laid out as the model's ``Wing.pane_layout`` says
     (thickness drawn ``exaggerate`` times); every hinge carries a torsional spring K and a
     damper k_s; G marks the centre of the middle pane, where the body frame sits."""
-    from flexwing.models import articulated
 
     g = math.radians(gamma_deg)
     wings = [designs.control(), designs.flexible_tips(ratio), designs.flexible_base(ratio)]
@@ -797,7 +704,6 @@ def release_setup(flight, beta: float):
 def wing_shapes(flights, n_shapes: int = 6):
     """Back views of bending wings at the instants they are horizontal, in the lab (the
     paper's Fig. 2a)."""
-    from flexwing.models import articulated
 
     fig, axes = figure(2.5 * len(flights) + 0.4, nrows=len(flights), squeeze=False)
     for ax, f in zip(axes[:, 0], flights, strict=True):
@@ -829,47 +735,6 @@ def flapping_angle(flights):
     ax.set_xlabel(T_LABEL)
     ax.set_ylabel(r"flapping angle $\gamma$ (deg)")
     return legend_below(fig, ax, ncol=2)
-
-
-def animate_flight(flight, n_frames: int = 60):
-    """A side view (trajectory) and back view (wing shape in its own frame) of one flight,
-    as a matplotlib animation (render with ``.to_jshtml()``)."""
-    from matplotlib.animation import FuncAnimation
-
-    from flexwing.models import articulated
-
-    df, wing = flight.df, flight.wing
-    idx = np.linspace(0, len(df) - 1, n_frames).astype(int)
-    fig, (a1, a2) = figure(3.4, ncols=2, gridspec_kw={"width_ratios": [1, 1.3]})
-    a1.plot(df["x"], df["z"], color="0.8", lw=1)
-    (chord,) = a1.plot([], [], color=COLORS[wing.family], lw=2.5)
-    a1.set_aspect("equal")
-    a1.set_xlabel(X_LABEL)
-    a1.set_ylabel(Z_LABEL)
-    a1.set_title("side view (chord ×4)")
-    (shape,) = a2.plot([], [], "-o", color=COLORS[wing.family], ms=3)
-    a2.set_xlim(-wing.L / 2 * 1.1e3, wing.L / 2 * 1.1e3)
-    g_max = max(5.0, float(np.degrees(np.abs(df["gamma"]).max())))
-    a2.set_ylim(-wing.L / 2 * 1e3 * math.sin(math.radians(g_max)) - 2,
-                wing.L / 2 * 1e3 * math.sin(math.radians(g_max)) + 2)
-    a2.set_xlabel("span position y (mm)")
-    a2.set_ylabel("along the normal (mm)")
-    a2.set_title(f"back view, wing frame: {wing_label(wing)}")
-    label = a2.text(0.02, 0.9, "", transform=a2.transAxes, fontsize=9)
-
-    def draw(k):
-        r = df.iloc[idx[k]]
-        dx, dz = wing.W * 2 * math.cos(r["theta"]), wing.W * 2 * math.sin(r["theta"])
-        chord.set_data([r["x"] - dx, r["x"] + dx], [r["z"] - dz, r["z"] + dz])
-        pts = np.array(articulated.pane_shape(wing, r["gamma"])) * 1e3
-        shape.set_data(pts[:, 0], pts[:, 1])
-        label.set_text(f"t = {r['t']:.2f} s, γ = {math.degrees(r['gamma']):+.1f}°")
-        return chord, shape, label
-
-    anim = FuncAnimation(fig, draw, frames=n_frames, interval=80, blit=False)
-    anim.flexwing_frames = (draw, (chord, shape, label), n_frames)  # for animation_html
-    plt.close(fig)
-    return anim
 
 
 FOLD_LABEL = "hinge folds (the model leaves its range)"
@@ -968,7 +833,7 @@ def spanwise_performance(sweeps_by_family, printed_by_family=None):
             a1.plot(pok["ratio"], pok["range"], "+", ms=6, color=COLORS[fam],
                     label=f"{FAMILY_WORDS[fam]}, model: printed hinge terms")
             a2.plot(pok["ratio"], pok["beta_flight"], "+", ms=6, color=COLORS[fam])
-    q = claims.quoted
+    q = quoted.value
     a1.plot([1.0], [q("flight.control.range")], **QUOTED_STYLE,
             label="quoted: control; tips at $L_r/L$ = 0.75")
     a2.plot([1.0], [q("flight.control.beta")], **QUOTED_STYLE)
@@ -1004,7 +869,7 @@ def hinge_frequency_figure(sweeps_by_family):
                 label=f"{FAMILY_WORDS[fam]}: simulated peak tumbling rate")
         lowest = min(lowest, min(om_h), float(ok["Omega_peak"].min()))
         strips += _strip_folded(ax, df, fam, strips)
-    lo, hi = claims.quoted("flight.Omega")
+    lo, hi = quoted.value("flight.Omega")
     ax.axhspan(lo, hi, color="k", alpha=0.07, label=f"Ω = {lo:g}–{hi:g} rad/s quoted in the text")
     ax.set_yscale("log")
     if strips:  # room below the data for the strips (log axis: a factor per strip)
@@ -1087,7 +952,6 @@ def design_map_figure(df, best: dict):
 def oscillograms(lengths, zeta0: float):
     """The predicted curves of the paper's Fig. S5(c, d): tip deflection of the one-hinge
     model."""
-    from flexwing.models import stiffness
 
     fig, axes = figure(3.8, ncols=len(lengths), sharey=True, squeeze=False)
     for ax, L_hat, tag in zip(axes[0], lengths, "cd", strict=False):
@@ -1106,16 +970,15 @@ def oscillograms(lengths, zeta0: float):
 def circulation_curves():
     """The curves of the paper's Fig. 5(c): the master curve, the 10-30 % band and the 15 %
     curve."""
-    from flexwing import studies
 
-    lo, hi = claims.quoted("tunnel.alpha_range")
+    lo, hi = quoted.value("tunnel.alpha_range")
     al = np.radians(np.linspace(lo, hi, 100))
     d_lo, d_hi = studies.tunnel.deficit_band()
-    ref = claims.quoted("tunnel.deficit_reference") / 100
+    ref = quoted.value("tunnel.deficit_reference") / 100
     master = studies.tunnel.master_curve(al)
     fig, ax = figure(3.8)
     ax.plot(np.degrees(al), master, color="k",
-            label=f"master curve Γ/(VW) = {claims.quoted('tunnel.master'):g} sin α "
+            label=f"master curve Γ/(VW) = {quoted.value('tunnel.master'):g} sin α "
                   "(weak flutter, V = 1 m/s)")
     ax.fill_between(np.degrees(al), (1 - d_hi) * master, (1 - d_lo) * master,
                     color=COLORS["flexible_tips"], alpha=0.2,
@@ -1140,66 +1003,3 @@ def flutter_extension_figure(df, control_range: float):
     ax.set_xlabel(LAMBDA_LABEL)
     ax.set_ylabel("range from release x (m)")
     return legend_below(fig, ax, ncol=1)
-
-
-#: Text for the player's Font Awesome icons, from characters that common fonts have (the
-#: media-control block U+23E9-23FA is missing from DejaVu and showed as empty boxes).
-_ANIMATION_ICONS = {
-    "fa fa-minus": "−", "fa fa-plus": "+", "fa fa-fast-backward": "|◀", "fa fa-fast-forward": "▶|",
-    "fa fa-step-backward": "‹", "fa fa-step-forward": "›", "fa fa-pause": "‖",
-    "fa fa-play": "▶", "fa fa-play fa-flip-horizontal": "◀",
-}
-
-
-def _blitted_jshtml(anim) -> str:
-    """What ``anim.to_jshtml()`` writes (matplotlib's own player and frames), with each frame
-    drawn as its moving artists over the still part of the figure, drawn once. ``to_jshtml``
-    draws the whole figure twice per frame (tick labels, titles and all): 3.9 s against 1.0 s
-    for the spanwise chapter's 50 frames. The frames are the same pixel for pixel but where a
-    moving line crosses an axis spine (at most 13 pixels of a frame), which it now covers."""
-    import base64
-    import io
-    import tempfile
-    from pathlib import Path
-
-    from matplotlib.animation import HTMLWriter
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from PIL import Image
-
-    draw, moving, n_frames = anim.flexwing_frames
-    fig = anim._fig  # matplotlib's own attributes (pinned): the figure, interval and repeat
-    anim._draw_was_started = True  # drawn here: no "deleted without rendering" warning
-    canvas = FigureCanvasAgg(fig)  # the figure was closed: draw it on its own canvas
-    for a in moving:
-        a.set_visible(False)
-    canvas.draw()
-    still = canvas.copy_from_bbox(fig.bbox)
-    for a in moving:
-        a.set_visible(True)
-    writer = HTMLWriter(fps=1000 / anim._interval, embed_frames=True,
-                        default_mode="loop" if getattr(anim, "_repeat", False) else "once")
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "animation.html"
-        writer.setup(fig, path, dpi=fig.dpi)
-        for k in range(n_frames):
-            draw(k)
-            canvas.restore_region(still)
-            for a in moving:
-                a.axes.draw_artist(a)
-            buf = io.BytesIO()
-            Image.fromarray(np.asarray(canvas.buffer_rgba())).save(buf, format="png")
-            writer._saved_frames.append(base64.encodebytes(buf.getvalue()).decode("ascii"))
-        writer.finish()
-        return path.read_text()
-
-
-def animation_html(anim) -> str:
-    """``anim.to_jshtml()`` made self-contained: matplotlib's player links Font Awesome from a
-    CDN for its button icons, which an offline page cannot load; the icons become text. An
-    animation made by :func:`animate_flight` is drawn blitted (``_blitted_jshtml``)."""
-    import re
-
-    html = _blitted_jshtml(anim) if hasattr(anim, "flexwing_frames") else anim.to_jshtml()
-    html = re.sub(r'<link rel="stylesheet"\s+href="https://maxcdn[^"]*">', "", html)
-    return re.sub(r'<i class="([^"]*)"></i>', lambda m: _ANIMATION_ICONS.get(m.group(1), "·"),
-                  html)

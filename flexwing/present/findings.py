@@ -14,7 +14,12 @@ import math
 import re
 from dataclasses import dataclass
 
+import matplotlib.pyplot as plt
 import pandas as pd
+
+from flexwing.base.formatting import fmt
+from flexwing.present import figures
+from flexwing.registry.claims import scorecard_counts
 
 
 @dataclass(frozen=True)
@@ -60,7 +65,6 @@ def verdict_words(v: str) -> str:
 def _sig4(x: float) -> str:
     """A ratio near 1 with enough digits to show how near: at least 4 significant figures,
     more when x - 1 is smaller than 10^-3 (the book's formatter)."""
-    from flexwing.base.formatting import fmt
 
     d = abs(x - 1.0)
     sig = 4 if d == 0 or d >= 1e-3 else min(8, 2 - math.floor(math.log10(d)))
@@ -140,8 +144,6 @@ def _unit_of(row: dict) -> str:
 
 
 def _with_unit(x: float, unit: str) -> str:
-    from flexwing.base.formatting import fmt
-
     return fmt(x, "°" if unit == "deg" else unit, sig=2, signed=True, strip=True)
 
 
@@ -232,12 +234,13 @@ def stiffness_form(r: Rows) -> Finding:
 
 def coupled_model(r: Rows) -> Finding:
     best = r.value("coupled.no_outperform")
-    printed = r.value("span.no_outperform")
+    decoupled = r.value("span.no_outperform")
     return Finding(
         f"In flexwing's mechanics-consistent coupled wing (an extension, not the paper's model) "
         f"no spanwise wing outperforms the control either: the best flies {_sig4(best)} times "
         f"the control's range ({verdict_words(r.verdict('coupled.no_outperform'))}), against "
-        f"{_sig4(printed)} for the best wing of the paper's printed, decoupled equations.",
+        f"{_sig4(decoupled)} for the best wing of the decoupled model as flexwing reads it (its "
+        f"derived hinge terms, a variant of the paper's printed ones).",
         "tbl-coupled-claims", "The coupled articulated wing", chapter="coupled")
 
 
@@ -313,7 +316,6 @@ def counts(score: pd.DataFrame) -> dict:
     """The front page's counts, split by kind of claim and by root discrepancy (a root counted
     once): :func:`flexwing.registry.claims.scorecard_counts` of ``score``. Layouts read the
     numbers from here; nothing else counts."""
-    from flexwing.registry.claims import scorecard_counts
 
     return scorecard_counts(score)
 
@@ -466,9 +468,6 @@ def verdict_figure(counts: pd.DataFrame):
     the verdicts, each labelled with its count, the group named above its bar. ``counts`` is
     :func:`verdict_counts`. Narrower than the column, so that a phone shows it at a readable
     size."""
-    import matplotlib.pyplot as plt
-
-    from flexwing.present import figures
 
     n = len(counts)
     fig, ax = plt.subplots(figsize=(0.66 * figures.COLUMN_IN, 0.55 + 0.62 * n))

@@ -19,6 +19,10 @@ from pathlib import Path
 
 import pandas as pd
 
+from flexwing.base.formatting import clean_frame, fmt
+from flexwing.derive import panes
+from flexwing.registry.claims import counts_by_kind, counts_by_root, section_words
+
 BOOK = Path(__file__).resolve().parents[2] / "book"
 
 CLAIM_VERDICTS = ("reproduced", "differs", "ambiguous reading", "not testable with this model",
@@ -44,10 +48,6 @@ PREFIX_DOC = {
 
 
 def _words(section: str) -> str:
-    from flexwing.registry.claims import (
-        section_words,  # the registry's one spelling of its sections
-    )
-
     return section_words(section)
 
 
@@ -119,7 +119,6 @@ def _num(x) -> str:
         return x
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "—"
-    from flexwing.base.formatting import fmt
 
     return fmt(x, sig=4, strip=True)
 
@@ -144,8 +143,7 @@ def formula_words(row) -> str | None:
         return None
     comp = str(row.get("computed by", ""))
     if "panes." in comp:
-        from flexwing.derive.panes import REFERENCE_STATE as st
-
+        st = panes.REFERENCE_STATE
         at = (f" at θ = {st['theta']:g} rad, γ = {st['gamma']:g} rad, θ̇ = {st['thetadot']:g} "
               f"rad/s, L_r/L = {st['lambda']:g}")
     else:
@@ -281,7 +279,8 @@ def table_markdown(score: pd.DataFrame, roles=("claim",), see: bool = True,
             notes.append(pm + (f" ('{_cell(q)}')" if q else ""))
         if row.get("root"):
             notes.append(f"restates root discrepancy *{row['root']}*")
-        claim = f"{_cell(claim)}{origin} <br>" + " · ".join(notes) + f" · `{row['id']}`"
+        ident = f"`{row['id']}`" if see else claim_link(row["id"])  # chapters link the row
+        claim = f"{_cell(claim)}{origin} <br>" + " · ".join(notes) + f" · {ident}"
         if why and row.get("note"):
             claim += f" <br>*Why*: {_cell(row['note'])}"
         line = f"| {claim} | {_cell(paper)} | {_cell(flex)} | {badge(row)} |"
@@ -304,7 +303,6 @@ def kind_summary(score: pd.DataFrame) -> pd.DataFrame:
     flexwing's extensions and the peer model), a root discrepancy counted once
     (:func:`flexwing.registry.claims.counts_by_kind`). Verdict columns that are zero in every
     row are left out."""
-    from flexwing.registry.claims import counts_by_kind
 
     c = counts_by_kind(normalise(score))
     order = [("erratum", "errata"), ("model", "the paper's model"),
@@ -329,7 +327,6 @@ def kind_summary_markdown(score: pd.DataFrame) -> str:
 def roots_markdown(score: pd.DataFrame) -> str:
     """The root discrepancies as a MyST table body: each with its lead row's verdict and the
     rows that restate it (counted once)."""
-    from flexwing.registry.claims import counts_by_root
 
     lines = ["| root discrepancy | kind | verdict | rows that restate it |", "|---|---|---|---|"]
     for r in counts_by_root(normalise(score)):
@@ -342,7 +339,6 @@ def roots_markdown(score: pd.DataFrame) -> str:
 def roots_prose(score: pd.DataFrame) -> str:
     """Each root discrepancy once, as MyST paragraphs: its title, what it is (the registry's
     ``explain``), the lead row's verdict and the rows that restate it."""
-    from flexwing.registry.claims import counts_by_root
 
     out = []
     for r in counts_by_root(normalise(score)):
@@ -358,7 +354,6 @@ def export(score: pd.DataFrame, folder: Path) -> tuple[Path, Path]:
     floating-point noise)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    from flexwing.base.formatting import clean_frame
 
     df = clean_frame(normalise(score).drop(columns=["part"]))
     csv, js = folder / "scorecard.csv", folder / "scorecard.json"
@@ -366,3 +361,281 @@ def export(score: pd.DataFrame, folder: Path) -> tuple[Path, Path]:
     records = json.loads(df.to_json(orient="records"))
     js.write_text(json.dumps(records, indent=1, ensure_ascii=False) + "\n")
     return csv, js
+
+
+# ------------------------------------------------------------------ the scorecard as a tool
+#: The page that holds the interactive scorecard, and the anchor of each claim's row on it.
+SCORECARD_PAGE = "scorecard.html"
+
+
+def claim_anchor(cid: str) -> str:
+    """The HTML id of claim ``cid``'s row on the scorecard page (``claim-design.mass``)."""
+    return "claim-" + re.sub(r"[^A-Za-z0-9_.-]", "-", cid)
+
+
+def claim_link(cid: str, text: str | None = None) -> str:
+    """An inline HTML link to claim ``cid``'s row on the scorecard page, for chapter tables and
+    prose (the scorecard scrolls to the row and marks it)."""
+    import html
+
+    label = html.escape(text if text is not None else cid)
+    return (f'<a class="flexwing-claim-link" href="{SCORECARD_PAGE}#{claim_anchor(cid)}">'
+            f"<code>{label}</code></a>")
+
+
+def _symbol_pattern() -> re.Pattern:
+    from flexwing.base.notation import SYMBOLS
+
+    names = sorted((n for n in SYMBOLS if " " not in n and "^" not in n), key=len, reverse=True)
+    alt = "|".join(re.escape(n) for n in names)
+    return re.compile(rf"(?<![\w.])(?:{alt})(?:\s?/\s?(?:{alt}))*(?![\w.(])")
+
+
+def _strong(token: str) -> bool:
+    """A token worth typesetting: it holds a subscript, a Greek name or a hat (a lone "L" or
+    "m" in running words stays a letter)."""
+    from flexwing.base.notation import SYMBOLS
+
+    return any("_" in p or SYMBOLS.get(p, p).startswith("\\") for p in re.split(r"\s?/\s?",
+                                                                              token))
+
+
+def typeset_html(text: str) -> str:
+    """``text`` as HTML with the paper's symbols written in ASCII (``h_f``, ``rho_s``,
+    ``L_r/L``, ``M_aero/M_inertia``) as inline math in the book's notation, and unit powers
+    (``m^3``) as superscripts. Everything else is escaped."""
+    import html
+
+    from flexwing.base.notation import SYMBOLS
+
+    out, pos = [], 0
+    for m in _symbol_pattern().finditer(text):
+        if not _strong(m.group()):
+            continue
+        out.append(html.escape(text[pos:m.start()]))
+        tex = "/".join(SYMBOLS[p] for p in re.split(r"\s?/\s?", m.group()))
+        out.append(f'<span class="math notranslate nohighlight">\\({tex}\\)</span>')
+        pos = m.end()
+    out.append(html.escape(text[pos:]))
+    return re.sub(r"\^(-?\d)", r"<sup>\1</sup>", "".join(out))
+
+
+def chapter_titles() -> dict[str, str]:
+    """Book page name -> its title (the first ``# `` heading of ``book/NAME.md``)."""
+    out = {}
+    for p in sorted(BOOK.glob("*.md")):
+        m = re.search(r"^# (.+)$", p.read_text(encoding="utf-8"), re.M)
+        if m:
+            out[p.stem] = m.group(1).strip()
+    return out
+
+
+def explained_at(cid: str, where: dict[str, str] | None = None,
+                 docs: dict[str, str] | None = None) -> tuple[str, str]:
+    """(page name, HTML anchor or "") of where the book explains claim ``cid``: the chapter
+    whose claims table lists it, else the chapter of its id's prefix."""
+    where = explained_in() if where is None else where
+    label = where.get(cid)
+    if label is None:
+        label = next((lab for key, lab in where.items()
+                      if key.startswith("prefix:") and cid.startswith(key[7:])), None)
+    if label is not None:
+        docs = label_docs() if docs is None else docs
+        if label in docs:
+            return docs[label], label
+    return PREFIX_DOC.get(cid.split(".")[0], "notes"), ""
+
+
+def label_docs() -> dict[str, str]:
+    """Table label (``tbl-...``) -> the book page that defines it."""
+    out = {}
+    for p in sorted(BOOK.glob("*.md")):
+        for lab in re.findall(r"[\"'](tbl-[a-z0-9-]+)[\"']\s*\)", p.read_text(encoding="utf-8")):
+            out.setdefault(lab, p.stem)
+    return out
+
+
+#: Columns of the evaluated registry shown inside the claim cell or not at all (the rest of
+#: the registry's columns, whatever they are, become columns of the tool).
+_FOLDED = {"id", "role", "origin", "section", "where", "quote", "paper", "unit", "flexwing",
+           "verdict", "factor", "difference", "tolerance", "tol_reason", "sensitivity", "audit",
+           "computed by", "note", "part", "kind", "root", "measure", "compare", "threshold",
+           "threshold source", "verdict at half", "verdict at double", "paper's model",
+           "paper's model quote", "readings", "valid", "valid reason", "requires", "pi95 low",
+           "pi95 high"}
+
+#: Verdict -> CSS class suffix of its badge (colours meeting WCAG AA in flexwing.css).
+def _slug(v: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", str(v).lower()).strip("-")
+
+
+def tool_frame(score: pd.DataFrame) -> pd.DataFrame:
+    """The rows of the interactive scorecard: one per registry row, cells as HTML. Columns:
+    id (the permalink), claim (quote with where the paper states it, tolerance and notes),
+    chapter (where the book explains it), kind (the registry's kind where it has one, else the
+    row's role), paper, flexwing (with its 95 % predictive interval where there is one),
+    verdict, flexwing vs paper (the factor, or the difference for angles), the verdicts at half
+    and double the threshold and the root discrepancy where the registry has them, then every
+    further column of the evaluated registry that this function does not fold into the claim
+    cell (threshold and its source, the text's readings, what the paper's own model gave,
+    tolerance), as it is."""
+    import html
+
+    df = normalise(score)
+    where, docs, titles = explained_in(), label_docs(), chapter_titles()
+    rows = []
+    for _, row in df.iterrows():
+        cid = row["id"]
+        doc, anchor = explained_at(cid, where, docs)
+        href = f"{doc}.html" + (f"#{anchor}" if anchor else "")
+        unit = _unit(row["unit"])
+        fw = formula_words(row)
+        if fw:
+            paper, flex = "printed form", f"{_num(row['flexwing'])} (ratio)"
+            claim = f"{row['quote']}. Checked: {fw}."
+        else:
+            paper = f"{row['paper']}{unit}"
+            missing = row["flexwing"] is None or (isinstance(row["flexwing"], float)
+                                                  and math.isnan(row["flexwing"]))
+            flex = "—" if missing else f"{_num(row['flexwing'])}{unit}"
+            claim = row["quote"] + ("" if _simple_unit(row["unit"]) or row["unit"] in ("1", "")
+                                    else f". Compared: {row['unit']}.")
+        notes = [html.escape(row["where"])]
+        tol = str(row.get("tolerance") or "")
+        if tol and not tol.startswith(_DEFAULT_TOLERANCES):
+            notes.append("tolerance " + typeset_html(tol))
+        for key, lead in (("tol_reason", ""), ("sensitivity", "under the text's open choices: "),
+                          ("readings", "the text's readings: "), ("valid reason", "")):
+            if row.get(key):
+                notes.append(lead + typeset_html(str(row[key])))
+        if row["role"] == "claim" and row.get("threshold"):
+            notes.append(typeset_html(threshold_words(row)))
+        said = row.get("paper's model")
+        if said:
+            pm = {"misses": "the paper's own model misses it",
+                  "matches": "the paper's own model matches it",
+                  "not stated": "the paper does not say what its model gave"
+                  }.get(said, f"the paper's own model: {said}")
+            q = row.get("paper's model quote")
+            notes.append(html.escape(pm + (f" ('{q}')" if q else "")))
+        if row["origin"] != "paper":
+            notes.insert(0, f"flexwing's {html.escape(str(row['origin']))}")
+        lo, hi = row.get("pi95 low"), row.get("pi95 high")
+        if all(isinstance(v, (int, float)) and math.isfinite(v) for v in (lo, hi)):
+            flex += f" (95 % predictive interval {_num(lo)}–{_num(hi)}{unit})"
+        factor, diff = row.get("factor"), row.get("difference")
+        ratio = ""
+        if row["verdict"] == "differs":
+            if isinstance(diff, float) and math.isfinite(diff):
+                ratio = f"{diff:+.3g}{unit}"
+            elif isinstance(factor, float) and math.isfinite(factor):
+                ratio = f"×{factor:.3g}"
+        out = {
+            "id": f'<a class="flexwing-claim-id" href="#{claim_anchor(cid)}" '
+                  f'title="link to this claim">'
+                  + re.sub(r"([._])", r"\1<wbr>", html.escape(cid)) + "</a>",
+            "claim": f'{typeset_html(claim)}<span class="flexwing-claim-where">'
+                     f'{" · ".join(notes)} · <a href="{href}">explained</a></span>',
+            "chapter": titles.get(doc, doc),
+            "kind": str(row["kind"]) if "kind" in df and row.get("kind") else row["role"],
+            "paper": typeset_html(paper),
+            "flexwing": typeset_html(flex),
+            "verdict": str(row["verdict"]),
+            "flexwing vs paper": ratio,
+        }
+        for k in ("half", "double"):
+            if f"verdict at {k}" in df:
+                out[f"at {k} the threshold"] = str(row.get(f"verdict at {k}") or "")
+        if "root" in df:
+            out["root"] = html.escape(str(row.get("root") or ""))
+        for col in df.columns:
+            if col not in _FOLDED and col not in out:
+                val = row[col]
+                out[col] = "" if val is None or (isinstance(val, float) and math.isnan(val)) \
+                    else typeset_html(_num(val) if isinstance(val, float) else str(val))
+        rows.append(out)
+    return pd.DataFrame(rows)
+
+
+#: Columns offered as filters (search panes) above the table.
+FILTER_COLUMNS = ("chapter", "kind", "verdict")
+
+_CREATED_ROW = r"""function (row, data, index) {
+  const a = row.querySelector('a.flexwing-claim-id');
+  if (a) row.id = a.hash.slice(1);
+  const heads = this.api().columns().header().toArray().map(h => h.innerText.trim());
+  row.querySelectorAll('td').forEach((td, i) => {
+    td.setAttribute('data-label', heads[i] || '');
+    if (heads[i] === 'verdict')
+      td.classList.add('flexwing-verdict', 'flexwing-verdict-' +
+                       td.innerText.trim().toLowerCase().replace(/[^a-z0-9]+/g, '-'));
+  });
+}"""
+
+_DRAW = r"""function () {
+  const api = this.api(), box = api.table().container();
+  if (window.MathJax && MathJax.typesetPromise) MathJax.typesetPromise([box]);
+  if (box.dataset.flexwingReady) return;
+  box.dataset.flexwingReady = '1';
+  // the search panes' lists scroll: reachable by keyboard
+  setTimeout(() => box.querySelectorAll('.dt-scroll-body').forEach(e => {
+    e.tabIndex = 0; e.setAttribute('aria-label', 'filter values'); }), 0);
+  // itables 2.9 drops a user initComplete, so the one-time set-up runs at the first draw
+  const show = () => {
+    const id = decodeURIComponent(location.hash.slice(1));
+    if (!id.startsWith('claim-')) return;
+    document.querySelectorAll('tr.flexwing-target')
+            .forEach(r => r.classList.remove('flexwing-target'));
+    let row = document.getElementById(id);
+    if (!row) {  // filtered out: clear the filters, then look again
+      api.search('').columns().search('');
+      if (api.searchPanes) api.searchPanes.clearSelections();
+      api.draw();
+      row = document.getElementById(id);
+    }
+    if (row) { row.classList.add('flexwing-target'); row.scrollIntoView({block: 'center'}); }
+  };
+  window.addEventListener('hashchange', show);
+  setTimeout(show, 0);
+}"""
+
+
+#: The interactive table's caption.
+CAPTION = ("Every row of the registry: its id (a link to the row), the claim in words (where "
+           "the paper states it, the tolerance where it is not the default rule, a link to "
+           "where the book explains it), the chapter, the row's kind, both values, the verdict "
+           "computed at build time and, where it differs, the factor flexwing / paper.")
+
+
+def tool_html(score: pd.DataFrame, table_id: str = "flexwing-scorecard") -> str:
+    """The scorecard as an interactive table (itables, which ships DataTables and its
+    extensions inside the page, so it works offline): search panes for chapter, kind and
+    verdict, sorting by any column, a header that stays in view, every row an anchor
+    (:func:`claim_anchor`) that the rest of the book links to, math typeset by the book's
+    MathJax after each draw. Narrow screens get one card per claim (``flexwing.css``)."""
+    import itables
+    from itables.javascript import generate_init_offline_itables_html, to_html_datatable
+
+    df = tool_frame(score)
+    cols = list(df.columns)
+    panes = [cols.index(c) for c in FILTER_COLUMNS if c in cols]
+    init = generate_init_offline_itables_html(itables.options.dt_bundle)
+    table = to_html_datatable(
+        df, caption=CAPTION, table_id=table_id, connected=False, allow_html=True, showIndex=False,
+        classes="display flexwing-tool", style="width:100%;caption-side:top", paging=False,
+        autoWidth=False, scrollX=False,
+        layout={"top2": "searchPanes", "topStart": "info", "topEnd": "search",
+                "bottomStart": None, "bottomEnd": None},
+        searchPanes={"columns": panes, "cascadePanes": True, "viewTotal": True,
+                     "initCollapsed": False, "layout": f"columns-{max(len(panes), 1)}",
+                     "dtOpts": {"select": {"style": "multi"}}},
+        columnDefs=[{"searchPanes": {"show": True}, "targets": panes},
+                    {"searchPanes": {"show": False}, "targets": "_all"}],
+        fixedHeader={"header": True, "headerOffset": itables.JavascriptCode(
+            "(document.querySelector('.bd-header')?.offsetHeight || 0)")},
+        createdRow=itables.JavascriptFunction(_CREATED_ROW),
+        drawCallback=itables.JavascriptFunction(_DRAW),
+        language={"search": "Search the claims:",
+                  "info": "_TOTAL_ rows", "infoFiltered": "(of _MAX_)"},
+        display_logo_when_loading=False, warn_on_undocumented_option=False)
+    return init + table

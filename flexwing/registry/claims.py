@@ -112,10 +112,18 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
+from flexwing import models, studies
 from flexwing.base import formatting
 from flexwing.base.cache import persistent
+from flexwing.derive import panes, scaling
+from flexwing.flight import metrics, simulate
+from flexwing.models import aero, stiffness
+from flexwing.paper import designs, quoted
+from flexwing.paper.constants import PAPER
+from flexwing.registry import checks, criteria
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "claims.toml"
 NUMBERS = DATA.parent / "paper_numbers.toml"
@@ -424,10 +432,8 @@ def _check(c: Claim, roots: dict | None = None) -> None:
     if c.valid is not None and not c.valid_reason.strip():
         bad("valid needs valid_reason (what the check tests)")
     if c.requires:
-        from flexwing.registry.criteria import MECHANISMS
-
-        if c.requires not in MECHANISMS:
-            bad(f"requires = {c.requires!r} is not one of {tuple(MECHANISMS)}")
+        if c.requires not in criteria.MECHANISMS:
+            bad(f"requires = {c.requires!r} is not one of {tuple(criteria.MECHANISMS)}")
     if c.root and roots is not None and c.root not in roots:
         bad(f"root = {c.root!r} is not a [[root]] of the registry ({tuple(roots)})")
 
@@ -488,23 +494,7 @@ def get(claim_id: str) -> Claim:
     raise ValueError(f"no claim with id {claim_id!r} in {DATA.name}")
 
 
-def quoted(claim_id: str) -> float:
-    """The paper's number for ``claim_id`` (in the claim's unit)."""
-    c = get(claim_id)
-    return c.value if c.form != "range" else (c.low, c.high)
-
-
 def _namespace():
-    import numpy as np
-
-    from flexwing import models, studies
-    from flexwing.derive import panes, scaling
-    from flexwing.flight import metrics, simulate
-    from flexwing.models import aero, articulated, rigid, stiffness  # noqa: F401 - reachable as models.*
-    from flexwing.paper import designs, quoted
-    from flexwing.paper.constants import PAPER
-    from flexwing.registry import checks, criteria
-
     return {"np": np, "math": math, "aero": aero, "designs": designs, "scaling": scaling,
             "simulate": simulate, "metrics": metrics, "studies": studies, "panes": panes,
             "models": models, "stiffness": stiffness, "PAPER": PAPER, "quoted": quoted,
@@ -561,9 +551,8 @@ def testable(c: Claim) -> bool:
     """False when the row is about a mechanism no flexwing model represents."""
     if not c.requires:
         return True
-    from flexwing.registry.criteria import MECHANISMS
 
-    return bool(MECHANISMS[c.requires]["models"])
+    return bool(criteria.MECHANISMS[c.requires]["models"])
 
 
 def factor(c: Claim, value: float | None) -> float | None:

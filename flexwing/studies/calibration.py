@@ -70,14 +70,16 @@ import functools
 import itertools
 import math
 import os
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
-from flexwing.base import validate
+from flexwing.base import errors, validate
 from flexwing.base.cache import persistent
-from flexwing.flight import metrics, simulate
+from flexwing.flight import integration, metrics, release, simulate
+from flexwing.flight.sweeps import _prepare
 from flexwing.models import rigid
 from flexwing.paper import designs, quoted
 from flexwing.paper.constants import PAPER, Paper
@@ -200,14 +202,14 @@ def forward(theta, fall: float = FALL) -> dict:
     out = {"status": "ok", **{k: math.nan for k in (*OUTPUTS, "St", "glide_intercept",
                                                    "beta_spread", "peak_acceleration_over_g")}}
     try:
-        t, Y, landed = simulate.integrate(rigid.rhs, rigid.initial_state(paper), p, H=fall,
-                                          rtol=RTOL, atol=np.array(rigid.ATOL) * 10,
-                                          t_max=60.0)
+        t, Y, landed = integration.integrate(rigid.rhs, rigid.initial_state(paper), p, H=fall,
+                                             rtol=RTOL, atol=np.array(rigid.ATOL) * 10,
+                                             t_max=60.0)
         if not landed:
-            raise simulate.DidNotLand(f"had not fallen {fall} m in 60 s", t=t[-1], state=Y[-1],
-                                      state_names=rigid.STATE)
+            raise errors.DidNotLand(f"had not fallen {fall} m in 60 s", t=t[-1], state=Y[-1],
+                                    state_names=rigid.STATE)
         term = metrics.terminal(_frame(t, Y), wing.W, wing.V_g)
-    except simulate.FlightError as exc:
+    except errors.FlightError as exc:
         out["status"] = f"flight failed: {exc}"
         return out
     except ValueError as exc:  # fewer half-turns than the terminal window needs
@@ -233,9 +235,6 @@ def _pmap(fn, items) -> list:
     n = min(os.cpu_count() or 1, len(items))
     if n <= 1:
         return [fn(x) for x in items]
-    from concurrent.futures import ProcessPoolExecutor
-
-    from flexwing.flight.sweeps import _prepare
 
     _prepare()  # compiled models loaded here, so the forked workers start with them
     with ProcessPoolExecutor(max_workers=n) as pool:
@@ -515,9 +514,9 @@ def _predict_one(u) -> dict:
         ctrl = simulate.fly(designs.control(paper), H=FALL, paper=paper, rtol=RTOL)
         tc = metrics.terminal(ctrl.df, ctrl.wing.W, ctrl.wing.V_g)
         d = -tc["glide_intercept"]
-        H = simulate.glide_height() + d
-        H_loo_c = simulate.glide_height("flight.control") + d
-        H_loo_t = simulate.glide_height("flight.tips075") + d
+        H = release.glide_height() + d
+        H_loo_c = release.glide_height("flight.control") + d
+        H_loo_t = release.glide_height("flight.tips075") + d
         tips = simulate.fly(designs.Wing("flexible_tips", 0.75, paper), H=FALL, paper=paper,
                             rtol=RTOL)
         tt = metrics.terminal(tips.df, tips.wing.W, tips.wing.V_g)
@@ -528,7 +527,7 @@ def _predict_one(u) -> dict:
                    tips_beta=tt["beta"], tips_range=_range_at(tips.df, H),
                    tips_range_loo=_range_at(tips.df, H_loo_t))
         out["gain"] = 100 * (out["tips_range"] / out["range"] - 1)
-    except (simulate.FlightError, ValueError, IndexError) as exc:
+    except (errors.FlightError, ValueError, IndexError) as exc:
         out["status"] = f"{type(exc).__name__}: {exc}"
     return out
 

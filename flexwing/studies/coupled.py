@@ -1,4 +1,4 @@
-"""Studies of the coupled articulated wing (flexwing's extension, issue 12), side by side with
+"""Studies of the coupled articulated wing (flexwing's extension), side by side with
 the paper's decoupled articulated model. The chapter ``book/coupled.md``, the claims registry
 (rows with origin = "extension") and the tests share them; the sweeps use the disk cache.
 """
@@ -11,28 +11,30 @@ import math
 
 import numpy as np
 import pandas as pd
+from scipy.integrate import odeint
+from scipy.stats import spearmanr
 
-from flexwing import studies
-from flexwing.base import perturb
-from flexwing.flight import simulate
+from flexwing.base import errors, perturb
+from flexwing.base.cache import persistent
+from flexwing.flight import release, simulate, sweeps
 from flexwing.models import coupled
 from flexwing.paper import designs
 from flexwing.paper.constants import PAPER
+from flexwing.studies.paper import SPANWISE_GRID, control_flight, spanwise_sweep
 
-GRID = studies.paper.SPANWISE_GRID
+GRID = SPANWISE_GRID
 
 
-@studies.paper.persistent
+@persistent
 def sweep(family: str):
     """The coupled model over the spanwise grid (rows as flexwing.flight.sweeps.flight_row)."""
-    from flexwing.flight import sweeps
 
     return sweeps.sweep(family, GRID, model="coupled")
 
 
 def both(family: str) -> dict:
     """{"decoupled": the paper's articulated sweep, "coupled": this model's} for ``family``."""
-    return {"decoupled": studies.paper.spanwise_sweep(family), "coupled": sweep(family)}
+    return {"decoupled": spanwise_sweep(family), "coupled": sweep(family)}
 
 
 @functools.cache
@@ -47,13 +49,8 @@ def _ok(df):
 
 def max_range_ratio(families=designs.SPANWISE) -> float:
     """Largest range of a flexible design over the control's, coupled model."""
-    ctrl = studies.paper.control_flight().range
+    ctrl = control_flight().range
     return max(float(_ok(sweep(f))["range"].max()) for f in families) / ctrl
-
-
-def best_ratio(family: str) -> float:
-    df = _ok(sweep(family))
-    return float(df.loc[df["range"].idxmax(), "ratio"])
 
 
 def folded_count(family: str) -> int:
@@ -77,7 +74,7 @@ def deflection_extreme(family: str, which: str) -> float:
     return float(d.min() if which == "min" else d.max())
 
 
-RANGE_RESOLUTION = 1e-3  # m: a flight's range is converged to better than 1 mm (simulate.RTOL)
+RANGE_RESOLUTION = 1e-3  # m: a flight's range is converged to better than 1 mm (integration.RTOL)
 
 
 def range_rank_correlation(family: str) -> float:
@@ -85,7 +82,6 @@ def range_rank_correlation(family: str) -> float:
     included): positive when range declines as flexibility grows. Ranges are compared at the
     resolution of a flight (``RANGE_RESOLUTION``), so that the near-rigid wings, whose ranges
     agree to far better than that, tie instead of being ordered by integration noise."""
-    from scipy.stats import spearmanr
 
     df = sweep(family)
     df = df[df["status"] == "ok"]
@@ -93,7 +89,7 @@ def range_rank_correlation(family: str) -> float:
     return float(spearmanr(df["ratio"], rounded).statistic)
 
 
-@studies.paper.persistent
+@persistent
 def turns(family: str, model: str = "coupled"):
     """Full turns abs(theta(end) - theta(0)) / 2 pi of each flying design of the grid."""
     rows = []
@@ -102,7 +98,7 @@ def turns(family: str, model: str = "coupled"):
             df = flight(family, r, model).df
             rows.append({"ratio": r, "turns": float(abs(df["theta"].iloc[-1]
                                                         - df["theta"].iloc[0]) / (2 * math.pi))})
-        except simulate.FlightError:
+        except errors.FlightError:
             rows.append({"ratio": r, "turns": math.nan})
     return pd.DataFrame(rows)
 
@@ -156,7 +152,6 @@ def air_off_flight(family: str, ratio: float, t_end: float = 1.0, rtol: float = 
                    y0=MECHANICS_STATE, stiffness_factor: float = 1.0):
     """(t, Y, p): the coupled wing with the air off and k_s = 0, from a moving, tumbling and
     bent state, integrated by LSODA at ``rtol`` (atol = rtol / 10)."""
-    from scipy.integrate import odeint
 
     w = designs.Wing(family, ratio, no_damping_paper())
     p = coupled.params(w, air=False, stiffness_factor=stiffness_factor)
@@ -166,7 +161,7 @@ def air_off_flight(family: str, ratio: float, t_end: float = 1.0, rtol: float = 
     return t, Y, p
 
 
-@studies.paper.persistent
+@persistent
 def conservation(family: str, ratio: float, rtol: float = 1e-11) -> dict:
     """Relative drift of the energy and of the angular momentum about the centre of mass,
     the centre of mass's fitted vertical acceleration, and how much the tumbling rate and
@@ -191,12 +186,12 @@ def conservation_table() -> pd.DataFrame:
     return pd.DataFrame([conservation(f, r) for f, r in CONSERVATION_CASES])
 
 
-@studies.paper.persistent
+@persistent
 def stiffness_convergence(family: str, ratio: float, factors=(10, 100, 1000, 10000)):
     """Largest distance of the coupled trajectory to the rigid control's (the rigid model of
     the same mass m and inertia I) as K is multiplied by each factor, and the local order
     log10(d_k / d_{k+1}) per decade of K."""
-    H = simulate.release_height()
+    H = release.release_height()
     ctrl = simulate.fly(designs.control(), H=H).df
     rows = []
     for k in factors:
@@ -218,12 +213,11 @@ def convergence_order(family: str, ratio: float) -> float:
     return float(np.nanmean(stiffness_convergence(family, ratio)["order per decade of K"]))
 
 
-@studies.paper.persistent
+@persistent
 def dropped_coupling_drift(family: str = "flexible_base", ratio: float = 0.6) -> dict:
     """What the mechanics checks see when one coupling term is dropped: the Coriolis term
     -4 I_x sin(gamma) cos(gamma) gammadot thetadot of the theta row removed (air off, k_s = 0,
     rtol 1e-11). Returns the energy and angular-momentum drifts with and without it."""
-    from scipy.integrate import odeint
 
     w = designs.Wing(family, ratio, no_damping_paper())
     p = coupled.params(w, air=False)
@@ -245,7 +239,7 @@ def dropped_coupling_drift(family: str = "flexible_base", ratio: float = 0.6) ->
             "angular momentum drift, term dropped": float(np.ptp(H) / np.abs(H).max())}
 
 
-@studies.paper.persistent
+@persistent
 def softened_hinge(family: str = "flexible_base", ratios=(0.5, 0.8),
                    factors=(1.0, 0.1, 0.01, 0.001)):
     """Both models with the hinge stiffness divided by up to 1000: does the hinge fold, and
@@ -261,17 +255,12 @@ def softened_hinge(family: str = "flexible_base", ratios=(0.5, 0.8),
                     row[f"{name}: max |γ| (deg)"] = float(np.degrees(
                         np.abs(f.df["gamma"]).max()))
                     row[f"{name}: range (m)"] = f.range
-                except simulate.HingeFolded as exc:
+                except errors.HingeFolded as exc:
                     row[f"{name}: max |γ| (deg)"] = 90.0
                     row[f"{name}: range (m)"] = math.nan
                     row[f"{name}: folds at t (s)"] = exc.t
             rows.append(row)
     return pd.DataFrame(rows)
-
-
-def softened_never_folds(family: str = "flexible_base") -> bool:
-    df = softened_hinge(family)
-    return bool((df["coupled: max |γ| (deg)"] < 90).all())
 
 
 def tumbling_rate_drop(family: str, ratio: float) -> dict:

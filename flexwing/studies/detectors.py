@@ -24,9 +24,12 @@ from __future__ import annotations
 
 import math
 
+import pandas as pd
+
 from flexwing.base.cache import persistent
 from flexwing.flight import metrics, simulate
 from flexwing.paper import designs
+from flexwing.studies.paper import CHORDWISE_GRID, LONG_FALL
 
 #: The paper's 2° band, halved and doubled (deg).
 BANDS = (1.0, 2.0, 4.0)
@@ -54,10 +57,6 @@ def chordwise_detectors(family: str):
     through, the terminal angle, whether the last half-turn settles in the 2° band, and the
     transient (s) under every (band, window, entry) setting (NaN where that detector finds no
     entry)."""
-    import pandas as pd
-
-    from flexwing.studies.paper import CHORDWISE_GRID, LONG_FALL
-
     rows = []
     for r in CHORDWISE_GRID:
         wing = designs.Wing(family, r)

@@ -1,8 +1,13 @@
-"""Cached, named computations that several chapters and the claims registry share.
+"""The paper's own results, computed: the studies the chapters show and the registry reads.
 
 A chapter or claim that needs "the control wing's terminal state" calls it here, so it is
-computed once per process and the same number appears everywhere; the expensive ones are
-kept on disk by :func:`flexwing.base.cache.persistent` (re-exported here as ``studies.persistent``).
+computed once per process and the same number appears everywhere; the expensive ones (sweeps,
+the design map, long flights) are kept on disk by :func:`flexwing.base.cache.persistent`.
+
+The boundary with :mod:`flexwing.registry.checks`: a computation lives here when a chapter shows
+it (a figure, a table, a number in the prose), whether or not a registry row reads it too; a
+number that only a registry row computes (a measure, a ratio, a sensitivity of a verdict) lives
+in ``checks``, which reads this module and never the other way round.
 """
 
 from __future__ import annotations
@@ -10,10 +15,18 @@ from __future__ import annotations
 import functools
 import math
 
+import numpy as np
+import pandas as pd
+import sympy as sp
+from scipy.optimize import brentq, least_squares
+from scipy.stats import spearmanr
+
 from flexwing.base.cache import persistent
 from flexwing.derive import scaling
-from flexwing.flight import metrics, simulate
-from flexwing.paper import designs
+from flexwing.flight import metrics, release, simulate, sweeps
+from flexwing.models import articulated
+from flexwing.models.aero import FORMS
+from flexwing.paper import designs, quoted
 from flexwing.paper.constants import PAPER, Paper
 
 LONG_FALL = 6.0  # m: a fall long enough for about 40 half-turns, to read terminal values
@@ -35,23 +48,11 @@ def long_flight(family: str = "control", ratio: float = 1.0, form: str | None = 
 
 
 @functools.cache
-def terminal(family: str = "control", ratio: float = 1.0, form: str | None = None,
-             paper: Paper = PAPER) -> dict:
+def terminal_state(family: str = "control", ratio: float = 1.0, form: str | None = None,
+                   paper: Paper = PAPER) -> dict:
     """Terminal beta (deg), V, Omega, St of a design under the rigid model."""
     f = long_flight(family, ratio, form, paper)
     return metrics.terminal(f.df, f.wing.W, f.wing.V_g)
-
-
-def control_peak_acceleration_over_g(paper: Paper = PAPER) -> float:
-    """Largest abs(dv/dt) of the control wing's flight, in units of g."""
-    return rigid_summary(paper)["peak_acceleration_over_g"]
-
-
-def spanwise_I_star_spread(ratios=None) -> float:
-    """(max - min) / mean of I/(rho L W^4) over both spanwise families."""
-    ratios = ratios or [i / 40 for i in range(1, 41)]
-    vals = [designs.FACTORIES[f](r).I_star for f in designs.SPANWISE for r in ratios]
-    return (max(vals) - min(vals)) / (sum(vals) / len(vals))
 
 
 def chordwise_I_range(ratio_min: float = 0.05) -> float:
@@ -95,10 +96,6 @@ def buckling_numbers(Omega: float | None = None, ratios=None, paper: Paper = PAP
     return rows
 
 
-def max_buckling_number(Omega: float | None = None) -> float:
-    return max(r["N_b"] for r in buckling_numbers(Omega, [i / 20 for i in range(1, 20)]))
-
-
 def divergence_ratio(family: str = "flexible_base", Omega: float | None = None,
                      stiffness_factor: float = 1, paper: Paper = PAPER) -> float:
     """L_r/L below which the buckling number N_b at Omega exceeds the hinge model's own
@@ -107,7 +104,6 @@ def divergence_ratio(family: str = "flexible_base", Omega: float | None = None,
     Omega defaults to the top of the measured range. Returns 0 when no ratio in (0, 1) folds.
     ``stiffness_factor`` = 2 is a flexible base whose halves are cantilevers of L_f/2.
     """
-    from scipy.optimize import brentq
 
     Omega = paper.scaling.Omega_max if Omega is None else Omega
     expr = scaling.buckling_number()
@@ -128,7 +124,7 @@ def divergence_ratio(family: str = "flexible_base", Omega: float | None = None,
 
 def release_height_spread() -> float:
     """(max - min) / mean of the four H_glide estimates."""
-    est = list(simulate.release_height_estimates().values())
+    est = list(release.release_height_estimates().values())
     return (max(est) - min(est)) / (sum(est) / len(est))
 
 
@@ -141,14 +137,13 @@ def K_table_ratio(family: str) -> float:
     K_derived = scaling.derive_hinge_stiffness().result
     L_hat = scaling.L_f / 2 if family == "flexible_tips" else scaling.L_f
     table = {"flexible_tips": 8, "flexible_base": 4}[family] * scaling.E * scaling.J / scaling.L_f
-    import sympy as sp
 
     return float(sp.simplify(table / K_derived.subs(scaling.L_hat, L_hat)))
 
 
 def rigid_summary(paper: Paper = PAPER, form: str | None = None) -> dict:
     """Terminal beta, V, Omega, St, range and peak acceleration of the control wing."""
-    term = terminal("control", 1.0, form, paper)
+    term = terminal_state("control", 1.0, form, paper)
     f = control_flight(form, paper)
     return {**{k: term[k] for k in ("beta", "V", "Omega", "St")}, "range": f.range,
             "peak_acceleration_over_g": float(f.df["acceleration"].max() / paper.materials.g)}
@@ -160,7 +155,6 @@ SENSITIVITY_PARAMETERS = ("C_L", "C_R", "C_D", "e", "mu")
 @persistent
 def sensitivity(change: float = 0.2):
     """beta, V, Omega, range of the control wing with each parameter changed by +-change."""
-    import pandas as pd
 
     rows = [{"parameter": "baseline", "change": 0.0, **rigid_summary()}]
     for name in SENSITIVITY_PARAMETERS:
@@ -174,19 +168,15 @@ def sensitivity(change: float = 0.2):
 @persistent
 def coefficient_form_comparison():
     """rigid_summary for each coefficient form."""
-    import pandas as pd
-
-    from flexwing.models.aero import FORMS
 
     return pd.DataFrame([{"form": f, **rigid_summary(form=f)} for f in FORMS])
 
 
 def convergence_of_range(rtols=(1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)):
     """Control-wing range at several tolerances (atol = rtol / 100)."""
-    import pandas as pd
 
     wing = designs.control()
-    H = simulate.release_height()
+    H = release.release_height()
     rows = [{"rtol": r, "range": simulate.fly(wing, H=H, rtol=r, atol=r / 100).range}
             for r in rtols]
     df = pd.DataFrame(rows)
@@ -202,7 +192,6 @@ SPANWISE_GRID = tuple(round(0.025 * k, 3) for k in range(1, 41))  # 40 values of
 def spanwise_sweep(family: str, hinge_terms: str = "derived"):
     """The articulated model over ``SPANWISE_GRID`` (rows: see
     flexwing.flight.sweeps.flight_row)."""
-    from flexwing.flight import sweeps
 
     return sweeps.sweep(family, SPANWISE_GRID, hinge_terms=hinge_terms)
 
@@ -275,7 +264,6 @@ def most_flexible_flying(family: str) -> float:
 
 def quadrature_convergence(family: str, ratio: float, nodes=(2, 4, 8, 16, 32)):
     """Range against the number of Gauss nodes per moving pane."""
-    import pandas as pd
 
     wing = designs.Wing(family, ratio)
     rows = [{"n_quad": q, "range": simulate.fly(wing, n_quad=q).range} for q in nodes]
@@ -286,11 +274,9 @@ def quadrature_convergence(family: str, ratio: float, nodes=(2, 4, 8, 16, 32)):
 
 def stiffness_convergence(family: str, ratio: float, factors=(1, 10, 100, 1000, 10000)):
     """Largest trajectory distance to the rigid control as K is multiplied by each factor."""
-    import numpy as np
-    import pandas as pd
 
     wing = designs.Wing(family, ratio)
-    H = simulate.release_height()
+    H = release.release_height()
     rigid = simulate.fly(designs.control(), H=H).df
     rows = []
     for k in factors:
@@ -311,14 +297,11 @@ MAP_GRID = tuple(float(x) for x in __import__("numpy").linspace(0.1, 1.0, 15))
 @persistent
 def chordwise_sweep(family: str):
     """Range, terminal angle and transient of ``family`` over ``CHORDWISE_GRID``."""
-    from flexwing.flight import sweeps
 
     return sweeps.sweep(family, CHORDWISE_GRID, kind="chordwise")
 
 
 def chordwise_all():
-    import pandas as pd
-
     return pd.concat([chordwise_sweep(f) for f in designs.CHORDWISE], ignore_index=True)
 
 
@@ -339,7 +322,6 @@ def chordwise_beta_mean() -> float:
 
 def range_inertia_rank_correlation(family: str) -> float:
     """Spearman rank correlation of range against I/(rho L W^4) over a chordwise family."""
-    from scipy.stats import spearmanr
 
     df = chordwise_sweep(family)
     df = df[df["status"] == "ok"]
@@ -348,7 +330,6 @@ def range_inertia_rank_correlation(family: str) -> float:
 
 def thick_edges_drop_ratio(split: float = 0.4) -> float:
     """Mean abs(d range / d(W_r/W)) of the thick-edge wings below ``split`` over that above."""
-    import numpy as np
 
     df = chordwise_sweep("thick_edges")
     r, x = df["range"].to_numpy(), df["ratio"].to_numpy()
@@ -367,8 +348,6 @@ def transient_knee() -> dict:
 def transient_fit(df) -> dict:
     """Fit tau = max(tau_0, k I*) to the tumbling rows (status "ok") of a chordwise table:
     tau_0, k, the knee tau_0 / k and n, the number of rows fitted."""
-    import numpy as np
-    from scipy.optimize import least_squares
 
     d = df[df["status"] == "ok"]
     x, y = d["I_star"].to_numpy(), d["transient"].to_numpy()
@@ -386,7 +365,6 @@ def transient_fit(df) -> dict:
 def transition_in_flexwing_units() -> float:
     """The crossover I* of the scaling law, rescaled as if the paper's tabulated I* (3.60 for
     the control) and flexwing's differ by one constant factor."""
-    from flexwing.paper import quoted
 
     factor = designs.control().I_star / quoted.value("table1.I_star")
     return scaling.evaluate(scaling.derive_transition().result) * factor
@@ -400,18 +378,19 @@ def chordwise_flight(family: str, ratio: float):
 @persistent
 def design_map():
     """Range over (L_r/L, W_r/W) in ``MAP_GRID`` x ``MAP_GRID``: tips flexible, middle thick."""
-    from flexwing.flight import sweeps
 
     return sweeps.design_map(MAP_GRID, MAP_GRID)
 
 
 def best_design() -> dict:
+    """The row of the design map with the longest flight (the first such row if two tie)."""
     df = design_map()
     df = df[df["status"] == "ok"]
     return df.loc[df["range"].idxmax()].to_dict()
 
 
 def best_design_gain() -> float:
+    """Range of :func:`best_design` over the control's."""
     return best_design()["range"] / control_flight().range
 
 
@@ -420,40 +399,11 @@ OSCILLOGRAM_LENGTHS = (30e-3, 57.5e-3)  # m, the two flexible parts of the oscil
 OSCILLOGRAM_ZETA0 = 15e-3  # m, their initial tip deflection
 
 
-def printed_beam_frequency_ratio() -> float:
-    """f_n with the printed section A = h W over f_n with the bending sheet's A = h_f W."""
-    mat = PAPER.materials
-    return math.sqrt(mat.h_f / mat.h)
-
-
-EXTENSION_GRID = tuple(round(0.05 * k, 2) for k in range(1, 20))
-
-
-@persistent
-def flutter_extension(ratios=EXTENSION_GRID):
-    """Range of tip-flexible wings with and without the tip-flutter extension."""
-    import pandas as pd
-
-    from flexwing.studies.tunnel import extension_row
-
-    return pd.DataFrame([extension_row(r) for r in ratios])
-
-
-def flutter_extension_best_gain() -> float:
-    """Best range with the extension over the control's range."""
-    df = flutter_extension()
-    return float(df["range, with extension (m)"].max() / control_flight().range)
-
-
 def bent_wing_forces(ratio: float = 0.5, alpha_deg: float = 30.0, V: float = 1.8,
                      gammas_deg=(-30, -20, -10, 0, 10, 20, 30)):
     """Quasi-steady drag and lift of a tip-flexible wing held at angle of attack alpha in a
     wind V, with its tips deflected by gamma (no motion): what planform reduction and
     reconfiguration do in the model."""
-    import numpy as np
-    import pandas as pd
-
-    from flexwing.models import articulated
 
     wing = designs.flexible_tips(ratio)
     p = articulated.params(wing)
@@ -474,7 +424,7 @@ def bent_wing_forces(ratio: float = 0.5, alpha_deg: float = 30.0, V: float = 1.8
     return df
 
 
-# ------------------------------------------------------------------------- referee (issue 15)
+# ------------------------------------------- a referee's questions: buckling, the hinge as flown
 def I_star_other_axis(wing) -> float:
     """I/(rho L W^4) with I about the *chordwise* axis through the centre, integral y^2 dm
     (y along the span): the candidate reading of the paper's tabulated 3.60. For the control
@@ -492,7 +442,6 @@ def I_star_candidate(paper: Paper = PAPER) -> dict:
     the spread (max/min) of the candidate over each family of Table 1: the paper says the
     spanwise wings share one I* and the chordwise ones vary by nearly an order of magnitude.
     """
-    from flexwing.paper import quoted
 
     ctrl = designs.control(paper)
     pl, rho = paper.planform, paper.materials.rho
@@ -517,7 +466,7 @@ def release_angle_readings() -> dict:
     """Two readings of the quoted descent angles, tested against the model's control wing.
 
     Reading A: beta is the terminal glide angle (flexwing's reading), and the release height
-    is H = H_glide + d, d the drop before the glide (``simulate.release_height``). Reading B:
+    is H = H_glide + d, d the drop before the glide (``release.release_height``). Reading B:
     beta is the angle of the straight line from release to landing, so H = x tan(beta)
     exactly, H = H_glide.
 
@@ -526,11 +475,10 @@ def release_angle_readings() -> dict:
     under (B) the model's release-to-landing angle from H_glide is, and (B) also implies a glide
     angle atan((H_glide - d) / x) for the control's quoted range x.
     """
-    from flexwing.paper import quoted
 
     beta_q, x_q = quoted.value("flight.control.beta"), quoted.value("flight.control.range")
-    H_glide, d = simulate.glide_height(), simulate.transient_drop()
-    term = terminal()
+    H_glide, d = release.glide_height(), release.transient_drop()
+    term = terminal_state()
     fB = simulate.fly(designs.control(), H=H_glide)
     angle_B = math.degrees(math.atan2(H_glide, fB.range))
     fA = control_flight()
@@ -587,40 +535,7 @@ def folded_buckling_numbers(Omega: float | None = None) -> dict:
 
 
 @persistent
-def flutter_extension_bounds(ratio: float = 0.75) -> dict:
-    """What the tip-flutter extension can do at most, and what its lift-holding assumption
-    leaves out, for the tip-flexible wing at ``ratio`` (flights from H, articulated model).
-
-    * ``c_Di_max``: the largest elliptic induced-drag coefficient c_L^2/(pi AR) of the fitted
-      lift curve, against the broadside C_D: the whole term the extension can remove;
-    * ``range_no_induced``: the range with (almost) all of it removed and the lift held;
-    * ``range_lift_cut``: the range when the largest quoted circulation deficit d also removes
-      the fraction d of the lift (tip-vortex circulation = bound circulation), induced drag
-      falling as (1 - d)^2 with it (cut 1 - (1 - d)^2 of the rigid fit's induced drag, lift
-      curve scaled by 1 - d);
-    * ``range_model``: the range without the extension.
-    """
-    from flexwing import studies
-    from flexwing.models import aero
-
-    wing = designs.flexible_tips(ratio)
-    d = studies.tunnel.deficit_band()[1]
-    c_Di = PAPER.aero.C_L**2 * aero.induced_drag_factor()
-    base = simulate.fly(wing).range
-    none = simulate.fly(wing, induced_drag_cut=0.999).range
-    # with c_L scaled by (1 - d), the fit's induced term k c_L^2 must lose 1 - (1-d)^2 of its
-    # rigid value: a cut of [1 - (1-d)^2] / (1-d)^2 of the scaled c_L^2 (capped below 1)
-    cut = min(0.999, (1 - (1 - d) ** 2) / (1 - d) ** 2)
-    lift = simulate.fly(wing, paper=PAPER.with_aero(C_L=PAPER.aero.C_L * (1 - d)),
-                        induced_drag_cut=cut).range
-    return {"ratio": ratio, "deficit": d, "c_Di_max": c_Di, "C_D": PAPER.aero.C_D,
-            "range_model": base, "range_no_induced": none, "range_lift_cut": lift,
-            "cut_capped": cut >= 0.999}
-
-
 def _concat_unique(*frames):
-    import pandas as pd
-
     return pd.concat(frames, ignore_index=True).drop_duplicates("ratio")
 
 
@@ -636,10 +551,9 @@ def transient_summary() -> dict:
     wings that fly at least as far as the control (lighter ones wander near the flutter-tumble
     boundary before they settle).
     """
-    import numpy as np
 
     df = chordwise_tumbling()
-    half = math.pi / terminal()["Omega"]
+    half = math.pi / terminal_state()["Omega"]
     e = df[df["family"] == "thick_edges"].sort_values("I_star")
     slope = float(np.polyfit(e["I_star"], e["transient"], 1)[0])
     # the same slope within the longest run of thick-edge wings free of detector steps
