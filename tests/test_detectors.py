@@ -51,7 +51,7 @@ def test_transient_options_are_checked():
 
 
 def test_sensitivity_table_has_flexwings_row_first_and_its_verdicts_are_the_registrys():
-    table = checks.detector_sensitivity()
+    table = claims.detector_sensitivity()
     assert table["setting"].iloc[0].startswith("flexwing")
     score = claims.evaluate().set_index("id")
     for cid in checks.DETECTED_ROWS:
@@ -66,7 +66,7 @@ def test_a_is_read_at_the_horizontal_instants_of_steady_tumbling():
     assert len(a) >= 4
     assert claims.get("s_span.a_approx_g").compute == "checks.horizontal_deceleration_over_g()"
     # the release transient's peak is a different, larger quantity
-    assert studies.paper.control_peak_acceleration_over_g() > abs(float(np.mean(a)))
+    assert checks.control_peak_acceleration_over_g() > abs(float(np.mean(a)))
 
 
 def test_the_same_cauchy_number_has_two_readings():

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import functools
 import math
+import sys
 from dataclasses import replace
 
 import numpy as np
@@ -511,13 +512,12 @@ DETECTED_ROWS = {
 }
 
 
-def detector_sensitivity():
-    """How the chordwise verdicts move with the detectors: one row per setting (flexwing's
+def detector_values():
+    """The chordwise numbers under each detector setting: one row per setting (flexwing's
     first; then each of band, window, entry and the tumbling test varied alone), one column
-    per claim of ``DETECTED_ROWS`` holding "verdict (value)", the verdict judged by that
-    claim's registry row (``claims.Claim.holds``)."""
-    from flexwing.registry import claims
-
+    per claim of ``DETECTED_ROWS`` holding that row's value (NaN where too few wings tumble
+    for the test), and the count of tumbling wings. The registry judges them
+    (``claims.detector_sensitivity``)."""
     det = studies.detectors
     settings = [("flexwing: band 2°, 1 half-turn, last entry; " + det.DEFAULT_TUMBLING, {})]
     settings += [(f"band {b:g}°", {"band": b}) for b in det.BANDS if b != det.DEFAULT["band"]]
@@ -533,12 +533,10 @@ def detector_sensitivity():
         row = {"setting": name,
                "tumbling wings": sum(len(_tumbling(f, table)) for f in table)}
         for cid, f in DETECTED_ROWS.items():
-            c = claims.get(cid)
             try:
-                v = float(f(table))
-                row[cid] = f"{'reproduced' if c.holds(v) else 'differs'} ({v:.3g})"
-            except ValueError as exc:  # too few tumbling wings for the test
-                row[cid] = f"not computable ({exc})"
+                row[cid] = float(f(table))
+            except ValueError:  # too few tumbling wings for the test
+                row[cid] = math.nan
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -616,11 +614,10 @@ def horizontal_deceleration_spread() -> dict:
 
 def on_whole_grid(expr: str) -> dict:
     """{"whole grid (down to 0.05)": value} of a registry expression evaluated with every design
-    of flexwing's grid, the built range's sensitivity (criteria.whole_grid)."""
-    from flexwing.registry import claims
-
+    of flexwing's grid, the built range's sensitivity (criteria.whole_grid). ``expr`` calls
+    this module's functions, as ``checks.name(...)``."""
     with criteria.whole_grid():
-        return {"whole grid (down to 0.05)": float(claims._eval(expr))}
+        return {"whole grid (down to 0.05)": float(eval(expr, {"checks": sys.modules[__name__]}))}  # noqa: S307
 
 
 # ------------------------------------------------------------ numbers of the paper's studies

@@ -833,6 +833,19 @@ def scorecard_counts(df: pd.DataFrame | None = None) -> dict:
     return out
 
 
+def detector_sensitivity() -> pd.DataFrame:
+    """How the chordwise verdicts move with the detectors (``checks.detector_values``): each
+    cell "verdict (value)", the verdict judged by that claim's registry row, or "not
+    computable" where too few wings tumble for the test."""
+    table = checks.detector_values()
+    for cid in checks.DETECTED_ROWS:
+        c = get(cid)
+        table[cid] = [f"{'reproduced' if c.holds(v) else 'differs'} ({v:.3g})"
+                      if math.isfinite(v) else "not computable (too few tumbling wings)"
+                      for v in table[cid]]
+    return table
+
+
 def format_verdict(row) -> str:
     v = row["verdict"]
     if v == "differs" and row.get("difference") is not None and \

@@ -17,7 +17,7 @@ compare:
 :func:`chordwise_detectors` flies every design of ``CHORDWISE_GRID`` once (the long fall of
 :func:`flexwing.flight.sweeps.chordwise_row`) and records the transient under every detector
 setting and the tumbling test under every variant; the registry's
-``checks.detector_sensitivity`` turns that into the chordwise verdicts per setting.
+``claims.detector_sensitivity`` turns that into the chordwise verdicts per setting.
 """
 
 from __future__ import annotations
