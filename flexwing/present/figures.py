@@ -816,13 +816,39 @@ def spanwise_trajectories(flights, control_flight):
     return trajectories(flights, control_flight)
 
 
-def spanwise_performance(sweeps_by_family, printed_by_family=None):
+#: How a figure's band of the calibrated model is labelled and drawn (behind the lines).
+BAND_WORDS = "calibrated model's 95 % band"
+BAND_STYLE = {"alpha": 0.25, "lw": 0, "zorder": 0}
+
+
+def draw_band(ax, band, family: str, x: str = "ratio", label: bool = True):
+    """Fill the weighted 2.5-97.5 % band of ``family`` (rows of a
+    :func:`flexwing.studies.bands.band` table, columns ``x``, low, high) behind the lines, in
+    the family's colour; a design without a band (NaN) leaves a gap."""
+    missing = {x, "family", "low", "high"} - set(band.columns)
+    if missing:
+        raise ValueError(f"band is missing the columns {sorted(missing)}; it must be a table "
+                         "of flexwing.studies.bands.band")
+    b = band[band["family"] == family].sort_values(x)
+    if not len(b):
+        raise ValueError(f"band has no rows of family = {family!r}; it has "
+                         f"{sorted(band['family'].unique())}")
+    ax.fill_between(b[x], b["low"], b["high"], color=COLORS[family], **BAND_STYLE,
+                    label=f"{FAMILY_WORDS[family]}, {BAND_WORDS}" if label else None)
+
+
+def spanwise_performance(sweeps_by_family, printed_by_family=None, *, band=None):
     """The paper's Fig. 3(d) rebuilt: range and descent angle against L_r/L, with the values
     the text quotes (control, L_r/L = 0.75; the widest wings' L_r/L is not stated). The angle
     is the flight average from H (column ``beta_flight``), as the caption says, not the terminal
-    value of a long fall (column ``beta``)."""
+    value of a long fall (column ``beta``). ``band`` ({"range": table, "beta_flight": table}
+    of :func:`flexwing.studies.bands.bands`) draws the calibrated model's band behind each
+    family's line."""
     fig, (a1, a2) = figure(4.6, ncols=2)
     for fam, df in sweeps_by_family.items():
+        if band is not None:
+            draw_band(a1, band["range"], fam)
+            draw_band(a2, band["beta_flight"], fam, label=False)
         ok = df[df["status"] == "ok"]
         a1.plot(ok["ratio"], ok["range"], "o-", ms=3, color=COLORS[fam],
                 label=f"{FAMILY_WORDS[fam]}, model: derived hinge terms")
@@ -886,11 +912,14 @@ def chordwise_trajectories(flights, control_flight):
     return trajectories(flights, control_flight, show_inertia=True)
 
 
-def range_vs_inertia(df):
+def range_vs_inertia(df, *, band=None):
     """The paper's Fig. 6(b) rebuilt: range against I/(rho L W^4) for both chordwise
-    families."""
+    families; ``band`` (a :func:`flexwing.studies.bands.band` table of the range) draws the
+    calibrated model's band behind them."""
     fig, ax = figure(3.8)
     for fam in designs.CHORDWISE:
+        if band is not None:
+            draw_band(ax, band, fam, x="I_star")
         d = df[df["family"] == fam]
         ok, bad = d[d["status"] == "ok"], d[d["status"] != "ok"]
         ax.plot(ok["I_star"], ok["range"], "o-", ms=4, color=COLORS[fam],
@@ -903,9 +932,10 @@ def range_vs_inertia(df):
     return legend_below(fig, ax, ncol=2)
 
 
-def transient_vs_inertia(df, knee: dict):
+def transient_vs_inertia(df, knee: dict, *, band=None):
     """The paper's Fig. 6(c) rebuilt: simulated transient against I*, with the two scaling
-    laws."""
+    laws; ``band`` (a :func:`flexwing.studies.bands.band` table of the transient) draws the
+    calibrated model's band behind the simulated points."""
     tl = scaling.evaluate(scaling.derive_tau_linear().result)
     I_c = scaling.evaluate(scaling.derive_transition().result)
     I_c_rescaled = studies.paper.transition_in_flexwing_units()
@@ -913,6 +943,8 @@ def transient_vs_inertia(df, knee: dict):
     xs = np.linspace(0, 1.1 * max(df["I_star"].max(), 1.0), 100)
     fig, ax = figure(4.4)
     for fam in designs.CHORDWISE:
+        if band is not None:
+            draw_band(ax, band, fam, x="I_star")
         d = df[(df["family"] == fam) & (df["status"] == "ok")]
         ax.plot(d["I_star"], d["transient"], "o", ms=4, color=COLORS[fam],
                 label=f"{FAMILY_WORDS[fam]}: simulated")

@@ -106,3 +106,74 @@ def tip_gain_figure(draws=None, gain=None):
     ax.set_ylabel("posterior weight")
     legend_below(fig, ax, ncol=1)
     return fig
+
+
+# ------------------------------------------------- the calibrated bands of the trend figures
+#: The outcomes of :func:`flexwing.registry.checks.band_trends`, in the order the prose counts.
+OUTCOMES = ("holds across the band", "uncertain at 95 %", "reversed across the band")
+
+
+def band_trend_table(kind: str):
+    """The trend verdicts of the ``kind`` ("spanwise" or "chordwise") figure under the
+    calibrated model's band (:func:`flexwing.registry.checks.band_trends`), as the chapters
+    show them: the measure's band at two decimals (48 draws do not support a third)."""
+    import pandas as pd
+
+    from flexwing.registry import checks
+    from flexwing.studies import bands
+
+    bands._check_kind(kind)
+    t = checks.band_trends()
+    t = t[t["kind"] == kind]
+
+    def rng(r):
+        return ("(a sign)" if not math.isfinite(r["low"]) else
+                f"{r['low']:.2f} to {r['high']:.2f}")
+
+    return pd.DataFrame({
+        "statement": t["statement"], "row": [f"`{r}`" for r in t["row"]],
+        "paper's coefficients": [f"{v:.2f}, {w}" for v, w in
+                                 zip(t["measure, paper's coefficients"],
+                                     t["verdict, paper's coefficients"], strict=True)],
+        "calibrated band of the measure": [rng(r) for _, r in t.iterrows()],
+        "posterior weight with that verdict (≥ 97.5 %: holds)": [f"{100 * s:.0f} %" for s in
+                                               t["share with the same verdict"]],
+        "under the band": t["outcome"]})
+
+
+def band_summary(kind: str) -> dict:
+    """What the chapters say about the bands of ``kind``: the number of flown draws, the band
+    grid, the counts of each outcome of the trend verdicts (``OUTCOMES``), where the
+    paper-coefficient line lies against each band, and the control's range band (the wing at
+    ratio 1) against the line's control."""
+    from flexwing.registry import checks
+    from flexwing.studies import bands, paper
+
+    bands._check_kind(kind)
+    t = checks.band_trends()
+    t = t[t["kind"] == kind]
+    fl = bands.flights(kind)
+    rb = bands.band(kind, "range")
+    c = rb[rb["ratio"].round(6) == 1.0].iloc[0]
+    out = {"n_draws": int(fl["draw"].nunique()), "n_designs": int(len(rb)),
+           "grid": ", ".join(f"{r:g}" for r in bands._GRIDS[kind][1]),
+           "n_trends": int(len(t)),
+           "control_low": float(c["low"]), "control_high": float(c["high"]),
+           "control_line": float(paper.control_flight().range),
+           "n_no_band": int(rb["low"].isna().sum())}
+    w = (rb["high"] - rb["low"]).to_numpy(float)
+    k = int(np.nanargmax(w))
+    out.update(widest_family=str(rb["family"].iloc[k]), widest_ratio=float(rb["ratio"].iloc[k]),
+               widest_low=float(rb["low"].iloc[k]), widest_high=float(rb["high"].iloc[k]))
+    for o in OUTCOMES:
+        out[o] = int((t["outcome"] == o).sum())
+    n_rev = out["reversed across the band"]
+    out["trend_moves"] = ("reverses none of the trend verdicts" if n_rev == 0 else
+                          f"reverses {n_rev} of the trend verdicts")
+    below, above = out["range"]["below"], out["range"]["above"]
+    out["range_moves"] = ("lengthens the flights" if below > above else
+                          "shortens the flights" if above > below else
+                          "leaves the flights' lengths balanced about the line")
+    for col in bands.COLUMNS[kind]:
+        out[col] = bands.line_inside(kind, col)
+    return out

@@ -643,3 +643,119 @@ def printed_beam_frequency_ratio() -> float:
     """f_n with the printed section A = h W over f_n with the bending sheet's A = h_f W."""
     mat = PAPER.materials
     return math.sqrt(mat.h_f / mat.h)
+
+
+# ------------------------------------------------- the trend verdicts under the calibrated band
+#: The trend statements of the paper's Fig. 3(d) and Fig. 6(b) put to every posterior draw of
+#: the calibration (:mod:`flexwing.studies.bands`): (statement, registry row, kind of band
+#: sweep, measure of one draw's table, the verdict's test of that measure). Each measure is the
+#: registry row's own, on the band grid, with the draw's own control range (its L_r/L = 1 or
+#: W_r/W = 1 wing, the control, flown from the same H).
+def _best_over_control(family):
+    def f(t):
+        d = t[(t["family"] == family) & (t["ratio"] < 1) & (t["status"] == "ok")
+              & criteria.built(t["ratio"])]
+        return float(d["range"].max() / _band_control(t)) if len(d) else math.nan
+    return f
+
+
+def _worst_over_control(family):
+    def f(t):
+        d = t[(t["family"] == family) & (t["ratio"] < 1) & (t["status"] == "ok")
+              & criteria.built(t["ratio"])]
+        return float(d["range"].min() / _band_control(t)) if len(d) else math.nan
+    return f
+
+
+def _span_monotonic(family):
+    def f(t):
+        d = t[(t["family"] == family) & (t["ratio"] < 1) & (t["status"] == "ok")
+              & criteria.built(t["ratio"])]
+        return float(criteria.monotonic_sign(d["ratio"], d["range"]))
+    return f
+
+
+def _chord_monotonic(family):
+    def f(t):
+        d = t[(t["family"] == family) & (t["status"] == "ok") & criteria.built(t["ratio"])]
+        return float(criteria.monotonic_sign(d["I_star"], d["range"]))
+    return f
+
+
+def _band_control(t) -> float:
+    c = t[np.isclose(t["ratio"], 1.0) & (t["status"] == "ok")]["range"]
+    return float(c.iloc[0]) if len(c) else math.nan
+
+
+_NO_GAIN = 1 + criteria.OUTPERFORM_MARGIN
+BAND_TRENDS = (
+    ("no flexible-tip wing outperforms the control", "span.no_outperform_tips", "spanwise",
+     _best_over_control("flexible_tips"), lambda v: v <= _NO_GAIN),
+    ("no flexible-base wing outperforms the control (the base's half of the row)",
+     "span.no_outperform", "spanwise",
+     _best_over_control("flexible_base"), lambda v: v <= _NO_GAIN),
+    ("flexible tips: the range falls at every step of decreasing L_r/L", "span.gradual_tips",
+     "spanwise", _span_monotonic("flexible_tips"), lambda v: v == 1),
+    ("thick edges: the range falls at every step of increasing I*", "chord.monotonic_edges",
+     "chordwise", _chord_monotonic("thick_edges"), lambda v: v == -1),
+    ("thick middle: the range falls at every step of increasing I*", "chord.monotonic_middle",
+     "chordwise", _chord_monotonic("thick_middle"), lambda v: v == -1),
+    ("thick edges fly no farther than the control", "chord.edges_worse", "chordwise",
+     _best_over_control("thick_edges"), lambda v: v <= 1),
+    ("thick middle flies at least as far as the control", "chord.middle_better", "chordwise",
+     _worst_over_control("thick_middle"), lambda v: v >= 1),
+)
+
+
+#: The measures of ``BAND_TRENDS`` that are a sign (+1, 0, -1), not a continuous number: their
+#: band is the share of the posterior alone (a quantile of a sign says nothing more).
+_SIGN_ROWS = ("span.gradual_tips", "chord.monotonic_edges", "chord.monotonic_middle")
+
+
+def _paper_band_table(kind: str) -> pd.DataFrame:
+    """The paper-coefficient sweeps of the book (the figures' lines) on the band grid."""
+    from flexwing.studies import bands
+
+    fams, grid = bands._GRIDS[kind]
+    sweep = (studies.paper.spanwise_sweep if kind == "spanwise"
+             else studies.paper.chordwise_sweep)
+    df = pd.concat([sweep(f) for f in fams], ignore_index=True)
+    keep = np.any(np.isclose(df["ratio"].to_numpy()[:, None], np.array(grid)[None, :]), axis=1)
+    return df[keep]
+
+
+@functools.cache
+def band_trends() -> pd.DataFrame:
+    """Each of ``BAND_TRENDS`` under the paper's coefficients (on the band grid; the registry
+    row gives the verdict on the full grid) and under the calibrated posterior: the weighted
+    share of the flown draws whose own measure gives the paper-coefficient verdict, and the
+    measure's weighted 2.5 / 50 / 97.5 % quantiles over the draws (a draw with no flying
+    design of the family has no measure and counts with the share that does not; a sign
+    measure has no quantiles). ``outcome``:
+    "holds across the band" (share >= 97.5 %), "reversed across the band" (<= 2.5 %), else
+    "uncertain at 95 %"."""
+    from flexwing.studies import bands, calibration
+
+    rows = []
+    for text, row_id, kind, measure, test in BAND_TRENDS:
+        fl = bands.flights(kind)
+        paper_value = measure(_paper_band_table(kind))
+        paper_ok = bool(test(paper_value))
+        vals, ws = [], []
+        for _, t in fl.groupby("draw", sort=True):
+            vals.append(measure(t))
+            ws.append(float(t["weight"].max()))
+        vals, ws = np.array(vals), np.array(ws)
+        ws = ws / ws.sum()
+        same = np.array([np.isfinite(v) and bool(test(v)) == paper_ok for v in vals])
+        share = float(ws[same].sum())
+        q = ([math.nan] * 3 if row_id in _SIGN_ROWS else
+             calibration._weighted_quantile(vals, ws, [0.025, 0.5, 0.975]))
+        rows.append({"kind": kind, "statement": text, "row": row_id,
+                     "measure, paper's coefficients": paper_value, "verdict, paper's coefficients":
+                     "holds" if paper_ok else "fails",
+                     "low": float(q[0]), "median": float(q[1]), "high": float(q[2]),
+                     "share with the same verdict": share,
+                     "outcome": "holds across the band" if share >= 0.975 else
+                     ("reversed across the band" if share <= 0.025 else "uncertain at 95 %")})
+    return pd.DataFrame(rows)

@@ -2,7 +2,8 @@
 (``paper``), the wind tunnel and its flutter extension (``tunnel``), the coupled wing
 (``coupled``), added mass with the APW plate (``added_mass``), the central claim put to a
 physical test (``central_claim``), the calibration of the model against the measurements
-(``calibration``) and the detectors that read a chordwise flight (``detectors``).
+(``calibration``), the bands it puts on the trend figures (``bands``) and the
+detectors that read a chordwise flight (``detectors``).
 
 Reached through the package, ``from flexwing import studies`` then ``studies.paper.X``, so that a
 study never shares a name with the model of the same topic (``flexwing.models.coupled``). A study
@@ -11,6 +12,7 @@ through this package, so that the package's import order does not matter."""
 
 from flexwing.studies import (  # noqa: F401
     added_mass,
+    bands,
     calibration,
     central_claim,
     coupled,

@@ -1,0 +1,200 @@
+r"""The calibrated model's 95 % bands of the rebuilt trend figures: the paper's Fig. 3(d) (range
+from H and flight-average descent angle against L_r/L, both spanwise families) and Fig. 6(b, c)
+(range from H and transient duration against I* = I/(rho L W^4), both chordwise families).
+
+What is flown
+-------------
+Every posterior draw of :func:`flexwing.studies.calibration.predictive` (``N_DRAWS`` of them,
+with its importance weight) flies every design of a band grid with its own coefficients
+theta = (C_L, C_R, C_D, e, mu) and from its own release height H = H_glide + d, d the depth of
+the draw's own terminal glide line at x = 0 (column ``H`` of ``predictive``), as ``predictive``
+does for the control. A draw that failed there (weight 0) is not flown; a flight that fails
+(a hinge that folds, an integrator that gives up, a chordwise wing that does not settle into
+tumbling within the long fall) keeps weight 0 for that design and its reason in ``status``.
+
+* spanwise: the articulated model with its default hinge terms (those of the figure's lines),
+  one flight from H per design; range x at the landing and the flight average of beta over the
+  phase-locked window of the last ``sweeps.N_LAST`` half-turns (``beta_flight``, as the
+  figure's lines; fewer whole half-turns for a wing that turns less, NaN below one);
+* chordwise: the rigid model, one fall of ``sweeps.LONG_FALL`` = 6 m per design: the range from
+  H is read on its prefix where it first reaches z = -H (the flight from H is that prefix:
+  same release, same equations; linear between output samples 1 ms apart), the terminal beta
+  from the phase-locked window at its end and the transient duration from that beta, as
+  :func:`flexwing.flight.sweeps.chordwise_row` does.
+
+Flights run at the calibration's tolerance (``calibration.RTOL`` = 1e-7; the book's sweeps use
+1e-8): the bands are quantiles over draws whose ranges spread by centimetres, far above the
+micrometres the tolerance moves a range.
+
+The grids (the named choice of this module): every fourth L_r/L of the book's spanwise grid
+(``SPAN_GRID``: 0.1, 0.2, ..., 1.0) and every other W_r/W of its chordwise grid
+(``CHORD_GRID``: 0.1, ..., 1.0), ten designs per family; the figures' lines keep the full
+grids. This keeps the bands inside the calibration's time budget (about 2000 flights); the band
+is drawn between its grid points and a feature narrower than one band step (the range cliff of
+the widest tips) is resolved by the line, not by the band.
+
+The band at a design is the weighted 2.5 and 97.5 % quantiles (and the median) of the model's
+own value over the draws that fly it (no measurement error: a band of the model, not a
+predictive interval of a measurement), weights renormalised over those draws; ``flying`` is the
+posterior weight that flies the design. A design that less than ``MIN_FLYING`` of the posterior
+weight flies has no band (NaN).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from flexwing.base import errors, validate
+from flexwing.base.cache import persistent
+from flexwing.flight import metrics, simulate, sweeps
+from flexwing.paper import designs
+from flexwing.studies import calibration
+from flexwing.studies.paper import CHORDWISE_GRID, SPANWISE_GRID
+
+SPAN_GRID = SPANWISE_GRID[3::4]  # 0.1, 0.2, ..., 1.0
+CHORD_GRID = CHORDWISE_GRID[1::2]  # 0.1, 0.2, ..., 1.0
+LEVELS = (0.025, 0.5, 0.975)
+MIN_FLYING = 0.5  # share of the posterior weight that must fly a design for it to have a band
+#: The quantities each band reads, by kind of sweep.
+COLUMNS = {"spanwise": ("range", "beta_flight"), "chordwise": ("range", "transient")}
+
+
+def _draws() -> pd.DataFrame:
+    """Draw index, theta, H and weight of the flown posterior draws that can fly (weight > 0)."""
+    df = calibration.predictive()
+    df = df.assign(draw=np.arange(len(df)))
+    return df[df["weight"] > 0]
+
+
+def _span_one(task) -> dict:
+    """One spanwise design under one draw: range and flight-average beta from the draw's H."""
+    i, theta, H, family, ratio = task
+    paper = calibration.paper_for(theta)
+    row = {"draw": i, "family": family, "ratio": ratio, "status": "ok", "range": math.nan,
+           "beta_flight": math.nan}
+    try:
+        f = simulate.fly(designs.Wing(family, ratio, paper), H=H, paper=paper,
+                         rtol=calibration.RTOL)
+    except (errors.FlightError, ValueError) as exc:
+        row["status"] = f"{type(exc).__name__}: {exc}"
+        return row
+    row["range"] = f.range
+    n_avail = math.floor(metrics.half_turns_turned(f.df))
+    if n_avail >= 1:
+        row["beta_flight"] = float(metrics.window(f.df, min(sweeps.N_LAST, n_avail))["beta"])
+    return row
+
+
+def _chord_one(task) -> dict:
+    """One chordwise design under one draw: range from H (prefix of the long fall), terminal
+    beta and transient duration."""
+    i, theta, H, family, ratio = task
+    paper = calibration.paper_for(theta)
+    wing = designs.Wing(family, ratio, paper)
+    row = {"draw": i, "family": family, "ratio": ratio, "I_star": wing.I_star, "status": "ok",
+           "range": math.nan, "beta": math.nan, "transient": math.nan}
+    try:
+        g = simulate.fly(wing, H=sweeps.LONG_FALL, paper=paper, rtol=calibration.RTOL)
+        row["range"] = calibration._range_at(g.df, H)
+        term = metrics.terminal(g.df, g.wing.W, g.wing.V_g)
+        row.update(beta=float(term["beta"]),
+                   transient=float(metrics.transient_duration(g.df, term["beta"])))
+    except (errors.FlightError, ValueError, IndexError) as exc:
+        row["status"] = f"{type(exc).__name__}: {exc}"
+    return row
+
+
+_ONE = {"spanwise": _span_one, "chordwise": _chord_one}
+_GRIDS = {"spanwise": (designs.SPANWISE, SPAN_GRID), "chordwise": (designs.CHORDWISE, CHORD_GRID)}
+
+
+def _check_kind(kind: str) -> str:
+    return validate.choice("kind", kind, tuple(_ONE))
+
+
+@persistent
+def flights(kind: str) -> pd.DataFrame:
+    """Every design of the band grid of ``kind`` ("spanwise" or "chordwise") flown under every
+    posterior draw that can fly (one row each, with the draw's ``weight``; a failed flight has
+    weight 0 and its reason in ``status``). Spread over all cores
+    (:func:`flexwing.studies.calibration._pmap`)."""
+    kind = _check_kind(kind)
+    families, grid = _GRIDS[kind]
+    draws = _draws()
+    tasks = [(int(d["draw"]), [float(d[n]) for n in calibration.PARAMETERS], float(d["H"]), fam,
+              float(r))
+             for _, d in draws.iterrows() for fam in families for r in grid]
+    df = pd.DataFrame(calibration._pmap(_ONE[kind], tasks))
+    w = dict(zip(draws["draw"], draws["weight"], strict=True))
+    df["weight"] = np.where(df["status"] == "ok", df["draw"].map(w), 0.0)
+    return df
+
+
+def band_of(df: pd.DataFrame, column: str, levels=LEVELS, min_flying: float = MIN_FLYING):
+    """Weighted quantiles ``levels`` of ``column`` of the flown band table ``df`` (rows of
+    :func:`flights`) at each (family, ratio): columns family, ratio, low, median, high, flying
+    (posterior weight of the draws whose flight gives a value), n_failed and the first failure's
+    reason. NaN band where the flying weight is below ``min_flying``."""
+    keys = ("family", "ratio", "draw", "status", "weight", "I_star")
+    if column not in df or column in keys:
+        raise ValueError(f"column = {column!r} is not a value column of the band table; the "
+                         f"allowed ones are {[c for c in df.columns if c not in keys]}")
+    min_flying = validate.real("min_flying", min_flying, 0.0, 1.0,
+                               why="a share of the posterior weight")
+    levels = [validate.real("level", q, 0.0, 1.0) for q in levels]
+    total = df.groupby("draw")["weight"].max().sum()  # each draw's weight once
+    rows = []
+    for (fam, r), g in df.groupby(["family", "ratio"], sort=True):
+        ok = np.isfinite(g[column].to_numpy(float)) & (g["weight"].to_numpy(float) > 0)
+        flying = float(g["weight"][ok].sum() / total) if total > 0 else 0.0
+        q = ([math.nan] * len(levels) if flying < min_flying or not ok.any() else
+             [float(v) for v in calibration._weighted_quantile(g[column], g["weight"], levels)])
+        bad = g[g["status"] != "ok"]
+        rows.append({"family": fam, "ratio": float(r), "low": q[0], "median": q[len(q) // 2],
+                     "high": q[-1], "flying": flying, "n_failed": int(len(bad)),
+                     "failure": str(bad["status"].iloc[0]) if len(bad) else ""})
+    out = pd.DataFrame(rows)
+    if "I_star" in df:
+        istar = df.groupby(["family", "ratio"])["I_star"].first().reset_index()
+        out = out.merge(istar, on=["family", "ratio"], how="left")
+    return out
+
+
+def band(kind: str, column: str) -> pd.DataFrame:
+    """The 95 % band of ``column`` (``COLUMNS[kind]``) over the band grid of ``kind``."""
+    kind = _check_kind(kind)
+    validate.choice(f"column of the {kind} band", column, COLUMNS[kind])
+    return band_of(flights(kind), column)
+
+
+def bands(kind: str) -> dict:
+    """{column: band} for every quantity of the figure of ``kind`` (the figures' ``band=``)."""
+    return {c: band(kind, c) for c in COLUMNS[_check_kind(kind)]}
+
+
+def line_inside(kind: str, column: str) -> dict:
+    """Where the paper-coefficient line (the book's sweep, :mod:`flexwing.studies.paper`) lies
+    against the band of ``column`` on the band grid: counts of designs with a band at which
+    the line's value is inside, above and below it (a design the line does not fly or that
+    has no band counts in none)."""
+    from flexwing.studies import paper as paper_studies
+
+    b = band(kind, column)
+    sweep = (paper_studies.spanwise_sweep if kind == "spanwise"
+             else paper_studies.chordwise_sweep)
+    line = pd.concat([sweep(f) for f in _GRIDS[kind][0]], ignore_index=True)
+    line = line[line["status"] == "ok"][["family", "ratio", column]]
+    line = line.assign(ratio=line["ratio"].round(3))
+    m = b.assign(ratio=b["ratio"].round(3)).merge(line, on=["family", "ratio"], how="inner")
+    m = m[np.isfinite(m["low"]) & np.isfinite(m[column])]
+    v = m[column]
+    return {"inside": int(((v >= m["low"]) & (v <= m["high"])).sum()),
+            "above": int((v > m["high"]).sum()), "below": int((v < m["low"]).sum()),
+            "n": int(len(m))}
+
+
+PREFILL = [("calibration bands spanwise", flights, ("spanwise",), True),
+           ("calibration bands chordwise", flights, ("chordwise",), True)]
