@@ -5,7 +5,7 @@ pure-Python baseline, the same source run as plain Python (``FLEXWING_COMPILED=0
 :mod:`flexwing.base.compiled`). Timings are wall-clock; single flights are the best of several
 repeats, sweeps run once each, over all cores (a process pool, as the book's studies do). On a
 machine shared with other work the figures vary; the speed-up is the ratio of two figures taken
-minutes apart. Each flight runs at the book's accuracy (``simulate.RTOL``); the bench prints how
+minutes apart. Each flight runs at the book's accuracy (``integration.RTOL``); the bench prints how
 far its range is from a flight ten thousand times tighter.
 
 Output: a table on stdout and ``book/_build/bench.json``, a list of
@@ -27,12 +27,13 @@ import tempfile
 import time
 from pathlib import Path
 
-from flexwing import studies
-from flexwing.flight import simulate, sweeps
+from flexwing import models, studies
+from flexwing.base import errors
+from flexwing.flight import integration, release, simulate, sweeps
 from flexwing.paper import designs
 
 OUT = Path(__file__).resolve().parent.parent / "book" / "_build" / "bench.json"
-#: (seconds, speed-up) the issue asks for (issue 13, on 2 cores)
+#: (seconds, speed-up over the reference form) each timing is held to, on 2 cores
 TARGETS = {"control flight": (3e-3, 3), "flexible flight": (50e-3, 10),
            "spanwise sweep": (2.0, 10), "design map": (5.0, 10)}
 
@@ -77,7 +78,7 @@ def reference_path():
 def cold_compile_seconds() -> tuple[float, float]:
     """(cold, cached): seconds to compile every model's rhs in a fresh process with an empty
     numba cache, and to load them from the disk cache in another fresh process."""
-    code = "from flexwing.models import compiled; print(compiled.warm_up())"
+    code = "from flexwing import models; print(models.warm_up())"
     with tempfile.TemporaryDirectory() as tmp:
         env = dict(os.environ, NUMBA_CACHE_DIR=tmp)
         cold = float(subprocess.run([sys.executable, "-c", code], env=env, check=True,
@@ -90,7 +91,7 @@ def cold_compile_seconds() -> tuple[float, float]:
 def accuracy_mm(wing, H, **kw) -> float:
     """|range at the book's tolerance - range at 1e-4 of it| (mm)."""
     a = simulate.fly(wing, H=H, **kw).range
-    b = simulate.fly(wing, H=H, rtol=simulate.RTOL * 1e-4, **kw).range
+    b = simulate.fly(wing, H=H, rtol=integration.RTOL * 1e-4, **kw).range
     return abs(a - b) * 1e3
 
 
@@ -103,7 +104,7 @@ def slowest(family: str, H: float) -> float:
         w = designs.Wing(family, r)
         try:
             times[r] = once(lambda w=w: simulate.fly(w, H=H))[1]
-        except simulate.FlightError:  # a folding hinge ends early: not the worst case
+        except errors.FlightError:  # a folding hinge ends early: not the worst case
             continue
     return max(times, key=times.get)
 
@@ -208,10 +209,8 @@ def main(argv=None) -> int:
                       note="fresh process, empty numba cache; baseline: none"))
     rows.append(entry("load compiled models from the disk cache", (cached, cached), None,
                       note="fresh process, numba cache filled"))
-    from flexwing.base import compiled
-
-    compiled.warm_up()
-    H = simulate.release_height()
+    models.warm_up()
+    H = release.release_height()
     ctrl = designs.control()
     t = best_of(lambda: simulate.fly(ctrl, H=H), 15)
     with reference_path():
@@ -230,7 +229,7 @@ def main(argv=None) -> int:
                           note=f"range within {accuracy_mm(w, H):.1e} mm of rtol x 1e-4"))
         print(f"{w.name}: {_fmt(t[0])} (baseline {_fmt(b[0])})", flush=True)
 
-    if "coupled" in getattr(simulate, "MODELS", ()):  # issue 12's model
+    if "coupled" in simulate.MODELS:
         for fam, r in (("flexible_tips", 0.5), ("flexible_base", 0.8)):
             w = designs.Wing(fam, r)
             t = best_of(lambda w=w: simulate.fly(w, H=H, model="coupled"), 5)
@@ -239,7 +238,7 @@ def main(argv=None) -> int:
                 b = best_of(lambda w=w: simulate.fly(w, H=H, model="coupled"), 1)
             rows.append(entry(f"coupled flight, {fam} (L_r/L = {r:g})", t, b,
                               note=f"decoupled (paper's model) {_fmt(dec[0])}; coupled / "
-                                   f"decoupled {t[0] / dec[0]:.2f} [issue 12: <= 2]"))
+                                   f"decoupled {t[0] / dec[0]:.2f} [target <= 2]"))
             print(f"coupled flight, {w.name}: {_fmt(t[0])} (baseline {_fmt(b[0])}; "
                   f"decoupled {_fmt(dec[0])})", flush=True)
     else:  # the hook: a coupled model is measured here once simulate.fly knows it

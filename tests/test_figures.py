@@ -17,7 +17,7 @@ import pytest  # noqa: E402
 from flexwing.flight import simulate
 from flexwing.models import rigid  # noqa: E402
 from flexwing.paper import designs  # noqa: E402
-from flexwing.present import figures
+from flexwing.present import animation, figures
 
 figures.apply_style()
 CODE_NAMES = ("flexible_tips", "flexible_base", "thick_edges", "thick_middle", "C_D", "mu")
@@ -148,10 +148,10 @@ def test_blitted_animation_shows_the_frames_matplotlib_draws():
     from flexwing import studies
 
     flight = studies.paper.spanwise_flight("flexible_tips", 0.6)
-    fast = figures.animation_html(figures.animate_flight(flight, n_frames=12))
-    slow_anim = figures.animate_flight(flight, n_frames=12)
+    fast = animation.animation_html(animation.animate_flight(flight, n_frames=12))
+    slow_anim = animation.animate_flight(flight, n_frames=12)
     del slow_anim.flexwing_frames
-    slow = figures.animation_html(slow_anim)
+    slow = animation.animation_html(slow_anim)
     a, b = _frames(fast), _frames(slow)
     assert len(a) == len(b) == 12
     for x, y in zip(a, b, strict=True):
@@ -160,10 +160,12 @@ def test_blitted_animation_shows_the_frames_matplotlib_draws():
     strip = re.compile(r'data:image/png;base64,[^"]+"|[0-9a-f]{32}')
     assert strip.sub("", fast) == strip.sub("", slow)  # the same player around the frames
     assert "maxcdn" not in fast
+    assert re.search(r'<img id="_anim_img\w+" alt="Animation of one simulated flight', fast)
+    assert re.search(r'id="_anim_slider\w+" type="range" aria-label="[^"]+"', fast)
     assert not re.search("[\u23e9-\u23fa]", fast)  # media-control glyphs most fonts lack
 
 
-# ---------------------------------------------- the extension chapters' figures (issues 12, 16)
+# ------------------------------------------------------------ the extension chapters' figures
 def _figure_functions(module):
     """Every public function of a figure module that draws (all but the tables)."""
     import inspect
@@ -173,8 +175,7 @@ def _figure_functions(module):
             and not name.endswith("_table")}
 
 
-AM_FIGURES = ["control_comparison", "k_normal_figure", "transients_figure", "regime_figure",
-              "peer_case_trajectories"]
+AM_FIGURES = ["control_comparison", "k_normal_figure", "transients_figure", "regime_figure"]
 COUPLED_FIGURES = ["performance", "trajectories", "flapping", "shapes", "swing"]
 
 

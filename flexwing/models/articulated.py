@@ -63,10 +63,11 @@ from typing import NamedTuple
 import numpy as np
 
 from flexwing.base.compiled import difference_step, jit, register
+from flexwing.derive import panes
 from flexwing.models import rigid
 from flexwing.models.aero import coefficient_constants, lift_drag
 from flexwing.paper.constants import Paper
-from flexwing.paper.designs import SPANWISE, Wing, check_positive
+from flexwing.paper.designs import SPANWISE, Wing, check_positive, flexible_tips
 
 STATE = rigid.STATE + ("gamma", "gammadot")
 N_QUAD = 8
@@ -194,9 +195,7 @@ def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
     elif hinge_terms == "centre-of-mass":
         C_c, cos_hinge, a_normal = I_x - 2 * wing.S_x**2 / body.m, True, True
     else:
-        from flexwing.derive.panes import printed_centrifugal_coefficient
-
-        C_c, cos_hinge = printed_centrifugal_coefficient(wing), False
+        C_c, cos_hinge = panes.printed_centrifugal_coefficient(wing), False
         a_normal = hinge_terms == "printed-normal"
     return Params(body.m, body.I, float(rho * W / 2), body.kR, float(paper.aero.e * W), body.kD,
                   body.g, *coef, float(L_mid), np.ascontiguousarray(s_k, dtype=float),
@@ -276,7 +275,6 @@ register(rhs, rows=rhs_rows, jacobian=rhs_jacobian)
 
 def example_params() -> Params:
     """A tip-flexible wing's parameters (for compiling ahead and for tests)."""
-    from flexwing.paper.designs import flexible_tips
 
     return params(flexible_tips(0.5))
 

@@ -1,4 +1,4 @@
-"""Figures of the added-mass chapter (issue 16, flexwing's extension beyond the paper).
+"""Figures of the added-mass chapter (flexwing's extension beyond the paper).
 
 Each function takes the studies' results and returns a matplotlib figure in the book's house
 style (:mod:`flexwing.present.figures`: one text column wide, no text below ``MIN_FONT_PT``, one
@@ -11,12 +11,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pandas as pd
 from matplotlib.ticker import NullFormatter
 
 from flexwing import studies
 from flexwing.derive import scaling
 from flexwing.flight import metrics
-from flexwing.paper import designs
+from flexwing.paper import designs, quoted
 from flexwing.present.figures import (
     FAMILY_WORDS,
     ISTAR_LABEL,
@@ -36,8 +37,8 @@ PLATE_WORDS = {"ellipse": "elliptic plate", "rectangle": "rectangular plate"}
 def control_comparison():
     """The control wing with and without added mass: descent angle per half-turn and the
     tumbling rate against time, over the first seconds of a long fall."""
-    beta_q = claims.quoted("flight.control.beta")
-    lo_O, hi_O = claims.quoted("flight.Omega")
+    beta_q = quoted.value("flight.control.beta")
+    lo_O, hi_O = quoted.value("flight.Omega")
     fig, axes = figure(4.2, ncols=2)
     for variant, color, label in (("rigid", RIGID_COLOR, "paper's model"),
                                   ("added_mass", AM_COLOR, "with added mass")):
@@ -68,7 +69,7 @@ def k_normal_figure():
     """Terminal descent angle of the control against the multiple k_n of the 2-D normal
     added mass, with the quoted 43 deg."""
     df = studies.added_mass.k_normal_sweep()
-    beta_q = claims.quoted("flight.control.beta")
+    beta_q = quoted.value("flight.control.beta")
     k_match = studies.added_mass.k_normal_matching_beta()
     fig, ax = figure(3.9)
     ax.plot(df["k_n"], df["beta"], "o-", color=AM_COLOR, label="added-mass model")
@@ -90,7 +91,7 @@ def transients_figure():
     ta = scaling.derive_tau_angular().result
     fig, ax = figure(4.6)
     frames = (("paper's model", studies.paper.chordwise_all(), "o", RIGID_COLOR),
-              ("with added mass", studies.added_mass.chordwise_all("added_mass"), "s", AM_COLOR))
+              ("with added mass", studies.added_mass.chordwise_sweeps("added_mass"), "s", AM_COLOR))
     xmax = 1.0
     for label, df, marker, color in frames:
         d = df[df["status"] == "ok"]
@@ -135,26 +136,9 @@ def regime_figure():
     return legend_below(fig, ax, ncol=2)
 
 
-def peer_case_trajectories(inertia: str = "ellipse"):
-    """flexwing's trajectories (APW units) on the peer's six cases, to 4 T as the peer plots."""
-    fig, axes = figure(6.6, nrows=2, ncols=3)
-    for ax, (label, I_star, T, y0) in zip(axes.ravel(), studies.added_mass.PEER_CASES, strict=True):
-        t, Y = studies.added_mass.apw_run(I_star, y0, studies.added_mass.N_PERIODS * T, inertia)
-        keep = t <= 4 * T
-        ax.plot(Y[keep, 0], Y[keep, 1], color="0.2", lw=0.9)
-        ax.set_title(f"case {label}: $I^*$ = {I_star:g}")
-        ax.set_aspect("equal", adjustable="datalim")
-    for ax in axes[-1]:
-        ax.set_xlabel("horizontal $x/a$")
-    for ax in axes[:, 0]:
-        ax.set_ylabel("height $y/a$")
-    return fig
-
-
 def peer_table():
     """One row per peer case: the peer's numbers obtained here, flexwing's, and the verdicts of
     the registry's peer rows (computed now)."""
-    import pandas as pd
 
     score = claims.evaluate([c for c in claims.load() if c.origin == "peer"]).set_index("id")
     regime_names = {v: k for k, v in studies.added_mass.REGIME_CODES.items()}

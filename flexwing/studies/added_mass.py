@@ -1,5 +1,6 @@
-"""Studies of the added-mass extension (issue 16), shared by the chapter ``added_mass.md``, the
-claims registry and the tests. Expensive ones are cached on disk (``studies.paper.persistent``).
+"""Studies of the added-mass extension, shared by the chapter ``added_mass.md``, the
+claims registry and the tests. Expensive ones are cached on disk
+(:func:`flexwing.base.cache.persistent`).
 
 Two groups:
 
@@ -14,23 +15,29 @@ Two groups:
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 
 import numpy as np
 import pandas as pd
+from scipy.optimize import brentq
 
-from flexwing import studies
 from flexwing.base import formatting, perturb
+from flexwing.base.cache import persistent
 from flexwing.base.compiled import jit
 from flexwing.derive import scaling
-from flexwing.flight import metrics, simulate
+from flexwing.flight import integration, metrics, release, simulate, sweeps
 from flexwing.models import added_mass as am
-from flexwing.paper import designs
-from flexwing.registry import claims
-from flexwing.studies.paper import persistent
-
-LONG_FALL = studies.paper.LONG_FALL
+from flexwing.paper import designs, quoted
+from flexwing.paper.constants import APW
+from flexwing.studies.paper import (
+    CHORDWISE_GRID,
+    LONG_FALL,
+    chordwise_all,
+    transient_fit,
+    transition_in_flexwing_units,
+)
 
 #: Named model variants of the control-wing comparison: (model, model_options).
 VARIANTS = {
@@ -115,7 +122,7 @@ def k_normal_sweep() -> pd.DataFrame:
 
 
 def beta_quoted() -> float:
-    return claims.quoted("flight.control.beta")
+    return quoted.value("flight.control.beta")
 
 
 def beta_gap_explained() -> float:
@@ -141,7 +148,7 @@ def k_normal_matching_beta() -> float:
 
 def release_height(variant: str = "added_mass") -> float:
     """H = H_glide + d re-inferred with ``variant``: d from its own terminal glide line."""
-    return simulate.glide_height() - control_summary(variant)["glide_intercept"]
+    return release.glide_height() - control_summary(variant)["glide_intercept"]
 
 
 @functools.cache
@@ -155,30 +162,24 @@ def control_flight_from_H(variant: str = "added_mass") -> simulate.Flight:
 def chordwise_sweep(family: str, variant: str = "added_mass"):
     """The chordwise sweep (range, terminal beta, transient) under ``variant``, flown from the
     release height re-inferred with that variant."""
-    from flexwing.flight import sweeps
 
     kw = _fly_kwargs(variant, H=release_height(variant))
-    return sweeps.sweep(family, studies.paper.CHORDWISE_GRID, kind="chordwise", **kw)
+    return sweeps.sweep(family, CHORDWISE_GRID, kind="chordwise", **kw)
 
 
-def chordwise_all(variant: str = "added_mass") -> pd.DataFrame:
+def chordwise_sweeps(variant: str = "added_mass") -> pd.DataFrame:
+    """:func:`chordwise_sweep` of both chordwise families, in one table."""
     return pd.concat([chordwise_sweep(f, variant) for f in designs.CHORDWISE], ignore_index=True)
-
-
-def transient_fit(df: pd.DataFrame) -> dict:
-    """Fit tau = max(tau_0, k I*) to the tumbling rows of ``df``
-    (``studies.paper.transient_fit``)."""
-    return studies.paper.transient_fit(df)
 
 
 def transient_comparison() -> pd.DataFrame:
     """tau_0, slope and knee of the transients, rigid and added mass, with the scaling laws."""
     tau_lin = scaling.evaluate(scaling.derive_tau_linear().result)
     slope_ang = scaling.evaluate(scaling.derive_tau_angular().result, **{"I^*": 1.0})
-    knee_paper = studies.paper.transition_in_flexwing_units()
+    knee_paper = transition_in_flexwing_units()
     rows = []
-    for label, df in (("paper's model", studies.paper.chordwise_all()),
-                      ("with added mass", chordwise_all("added_mass"))):
+    for label, df in (("paper's model", chordwise_all()),
+                      ("with added mass", chordwise_sweeps("added_mass"))):
         fit = transient_fit(df)
         rows.append({"model": label, "tau_0 (s)": fit["tau_0"], "slope (s per unit I*)": fit["k"],
                      "knee I*": fit["knee"], "tumbling wings": fit["n"]})
@@ -213,13 +214,6 @@ APW_DT = 0.01  # output step in APW's time unit a / U
 APW_RTOL = 1e-10
 
 
-def peer_case(label: str):
-    for case in PEER_CASES:
-        if case[0] == label:
-            return case
-    raise ValueError(f"label = {label!r}; the allowed values are {[c[0] for c in PEER_CASES]}")
-
-
 #: One-term what-ifs for the diagnosis (none is flexwing's model): "derived" is APW's forms on
 #: the derived Kirchhoff equations; "mu1_zero" drops the linear dissipative torque;
 #: "gravity_mirrored" reverses the sign of the weight's component along the chord (-sin theta
@@ -242,16 +236,13 @@ def apw_run(I_star: float, y0: tuple, t_end: float, inertia: str = "ellipse",
             what_if: str = "derived"):
     """Integrate APW's dimensionless plate from APW's state ``y0`` = (u, v, omega, theta, x,
     y) to ``t_end``; returns (t, Y) with flexwing's lab-frame states."""
-    import dataclasses
-
-    from flexwing.paper.constants import APW
 
     if what_if not in WHAT_IFS:
         raise ValueError(f"what_if = {what_if!r}; the allowed values are {WHAT_IFS}")
     apw = dataclasses.replace(APW, mu_1=0.0) if what_if == "mu1_zero" else APW
     p = am.apw_dimensionless(I_star, apw=apw, inertia=inertia)
     f = _gravity_mirrored_rhs if what_if == "gravity_mirrored" else am.rhs
-    t, Y, _ = simulate.integrate(f, am.apw_state(*y0), p, H=1.0e9, t_max=t_end,
+    t, Y, _ = integration.integrate(f, am.apw_state(*y0), p, H=1.0e9, t_max=t_end,
                                  rtol=APW_RTOL, atol=np.full(6, 1e-12), dt_out=APW_DT,
                                  chunk=50.0)
     return t, Y
@@ -457,12 +448,6 @@ def what_if_table() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def fig3_agreements(inertia: str = "ellipse", what_if: str = "derived") -> int:
-    """How many of APW's six Fig. 3 regimes flexwing's plate gives under a variant."""
-    df = fig3_table(inertia, what_if)
-    return int((df["regime"] == df["published (APW Fig. 3)"]).sum())
-
-
 def fig3_code(I_star: float) -> float:
     """Index of flexwing's fine regime at ``I_star`` in ``FINE_REGIMES`` (registry rows)."""
     t, Y = fig3_run(I_star)
@@ -499,7 +484,6 @@ def _jacobian(p, y, h: float = 1e-7):
 def _fixed_speed(p, theta: float, along_chord: bool) -> float:
     """Speed of steady descent with the plate at ``theta`` (edge-on: moving along the chord;
     broadside: along the normal), from flexwing's right-hand side."""
-    from scipy.optimize import brentq
 
     def vz_dot(V):
         y0 = (-V, 0.0, 0.0, theta) if along_chord else (0.0, -V, 0.0, theta)
@@ -535,9 +519,6 @@ def edge_on_eigenvalues(I_star: float | None = None) -> dict:
 
 def broadside_growth(mu_1: float, I_star: float) -> float:
     """Largest real part of the oscillatory eigenvalues at the broadside fixed point."""
-    import dataclasses
-
-    from flexwing.paper.constants import APW
 
     p = am.apw_dimensionless(I_star, apw=dataclasses.replace(APW, mu_1=mu_1))
     W = broadside_speed(I_star)
@@ -548,7 +529,6 @@ def broadside_growth(mu_1: float, I_star: float) -> float:
 def hopf_mu_1(I_star: float) -> float:
     """The linear damping mu_1 at which broadside descent loses stability (a complex pair
     crosses the imaginary axis), by root-finding on flexwing's linearisation."""
-    from scipy.optimize import brentq
 
     return float(brentq(broadside_growth, 1e-3, 10.0, args=(I_star,), xtol=1e-12))
 
