@@ -257,13 +257,16 @@ def stiffness_form(r: Rows) -> Finding:
 
 def coupled_model(r: Rows) -> Finding:
     best = r.value("coupled.no_outperform")
-    decoupled = r.value("span.no_outperform")
+    printed = r.value("span.no_outperform")
+    cpl_holds, printed_holds = r.holds("coupled.no_outperform"), r.holds("span.no_outperform")
+    agree = ("as in" if cpl_holds == printed_holds else "unlike")
     return Finding(
-        f"In flexwing's mechanics-consistent coupled wing (an extension, not the paper's model) "
-        f"no spanwise wing outperforms the control either: the best flies {_sig4(best)} times "
-        f"the control's range ({verdict_words(r.verdict('coupled.no_outperform'))}), against "
-        f"{_sig4(decoupled)} for the best wing of the decoupled model as flexwing reads it (its "
-        f"derived hinge terms, a variant of the paper's printed ones).",
+        f"In flexwing's mechanics-consistent coupled wing (the physical baseline; an extension, "
+        f"not the paper's model) {'no' if cpl_holds else 'a'} spanwise wing outperforms the "
+        f"control, {agree} the paper's one-way model with its printed hinge terms: the coupled "
+        f"model's best flies {_sig4(best)} times the control's range "
+        f"({verdict_words(r.verdict('coupled.no_outperform'))}), the printed model's "
+        f"{_sig4(printed)} ({verdict_words(r.verdict('span.no_outperform'))}).",
         "tbl-coupled-claims", "The coupled articulated wing", chapter="coupled")
 
 
