@@ -27,6 +27,10 @@ FIXTURE = {
     "coupled.base_down": (-9.0, "reproduced", "< -2", "max tip displacement (mm)"),
     "flight.all_tumble": (0.9, "differs", "1", "fraction"),
     "coupled.all_tumble": (0.8, "differs", "1", "fraction"),
+    "coupled.significant_decrease": (0.7, "reproduced", "< 0.9", "1"),
+    "coupled.improvement": (0.0, "differs", "15", "%"),
+    "coupled.optimum": (1.0, "differs", "0.75", "L_r/L"),
+    "coupled.window": (0.0, "differs", "1", "fraction"),
     "scaling.tips_ratio": (1.5, "reproduced", "1.5", "1"),
     "scaling.buckling": (2.9, "reproduced", "< 4.73", "1"),
     "table1.I_star": (0.42, "differs", "3.60", "1"),
@@ -80,6 +84,18 @@ def test_there_are_eight_to_twelve_findings_each_one_linked_sentence():
         assert f.target.startswith(("fig-", "tbl-"))
     md = findings.markdown(fixture())
     assert md.count("{numref}`") == len(fs)
+
+
+def test_the_coupled_finding_reports_the_consistent_models_rows():
+    text = findings.coupled_model(findings.Rows(fixture())).text
+    assert "reproduces the losses" in text and "0.70 times" in text
+    assert "(the rigid wing)" in text and "0 % of the tip wings" in text
+    moved = findings.coupled_model(findings.Rows(fixture(**{
+        "coupled.significant_decrease": (0.95, "differs"), "coupled.optimum": (0.75,
+                                                                               "reproduced"),
+        "coupled.window": (0.5, "differs")}))).text
+    assert "does not reproduce the losses" in moved and "(the rigid wing)" not in moved
+    assert "50 % of the tip wings" in moved
 
 
 def test_a_changed_value_or_verdict_rewrites_the_sentence():

@@ -256,17 +256,24 @@ def stiffness_form(r: Rows) -> Finding:
 
 
 def coupled_model(r: Rows) -> Finding:
-    best = r.value("coupled.no_outperform")
-    printed = r.value("span.no_outperform")
-    cpl_holds, printed_holds = r.holds("coupled.no_outperform"), r.holds("span.no_outperform")
-    agree = ("as in" if cpl_holds == printed_holds else "unlike")
+    """What the consistent model says of the paper's spanwise sentences (the comparison with
+    the paper's printed model is :func:`flexible_base`'s)."""
+    loss = r.value("coupled.significant_decrease")
+    gain, best = r.value("coupled.improvement"), r.value("coupled.optimum")
+    window = r.value("coupled.window")
+    lost = ("reproduces" if r.holds("coupled.significant_decrease") else "does not reproduce")
     return Finding(
-        f"In flexwing's mechanics-consistent coupled wing (the physical baseline; an extension, "
-        f"not the paper's model) {'no' if cpl_holds else 'a'} spanwise wing outperforms the "
-        f"control, {agree} the paper's one-way model with its printed hinge terms: the coupled "
-        f"model's best flies {_sig4(best)} times the control's range "
-        f"({verdict_words(r.verdict('coupled.no_outperform'))}), the printed model's "
-        f"{_sig4(printed)} ({verdict_words(r.verdict('span.no_outperform'))}).",
+        f"flexwing's mechanics-consistent coupled wing (the physical baseline; an extension, "
+        f"not the paper's model) {lost} the losses of the most flexible wings, the better of "
+        f"the two flying {loss:.2f} times the control's range "
+        f"({verdict_words(r.verdict('coupled.significant_decrease'))}), but not the measured "
+        f"gain: its longest tip-family flight is at $L_r/L$ = {best:.3g}"
+        + (" (the rigid wing)" if best >= 1 else "") +
+        f" against the measured optimum 0.75 ({verdict_words(r.verdict('coupled.optimum'))}), "
+        f"a range gain of {_pct(gain)} % against the measured 15 % "
+        f"({verdict_words(r.verdict('coupled.improvement'))}), and "
+        f"{100 * window:.0f} % of the tip wings in the window 0.25 ≲ $L_r/L$ < 1 outperform "
+        f"the control ({verdict_words(r.verdict('coupled.window'))}).",
         "tbl-coupled-claims", "The coupled articulated wing", chapter="coupled")
 
 
@@ -325,6 +332,8 @@ CHAPTER_ONLY = (stiffness_form, tunnel_flutter, added_mass)
 USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.range",
             "flight.tips075.range", "span.no_outperform_tips", "span.no_outperform",
             "coupled.no_outperform", "flight.all_tumble", "coupled.all_tumble",
+            "coupled.significant_decrease", "coupled.improvement", "coupled.optimum",
+            "coupled.window",
             "coupled.tips_up", "coupled.base_down",
             "span.tips_up_sim", "span.base_down_sim", "scaling.tips_ratio", "scaling.buckling",
             "table1.I_star", "design.Cy_formula", "table1.Cy", "chord.beta_equal",
