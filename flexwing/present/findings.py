@@ -266,7 +266,8 @@ def coupled_model(r: Rows) -> Finding:
         f"flexwing's mechanics-consistent coupled wing (the physical baseline; an extension, "
         f"not the paper's model) {lost} the losses of the most flexible wings, the better of "
         f"the two flying {loss:.2f} times the control's range "
-        f"({verdict_words(r.verdict('coupled.significant_decrease'))}), but not the measured "
+        f"({verdict_words(r.verdict('coupled.significant_decrease'))}), "
+        f"{'but not' if r.holds('coupled.significant_decrease') else 'nor'} the measured "
         f"gain: its longest tip-family flight is at $L_r/L$ = {best:.3g}"
         + (" (the rigid wing)" if best >= 1 else "") +
         f" against the measured optimum 0.75 ({verdict_words(r.verdict('coupled.optimum'))}), "
