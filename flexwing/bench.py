@@ -157,6 +157,7 @@ def calibration_rows() -> list:
     length and its effective samples."""
     import numpy as np
 
+    from flexwing.studies import bands
     from flexwing.studies import calibration as cal
 
     u0 = np.zeros(len(cal.PARAMETERS))
@@ -168,18 +169,20 @@ def calibration_rows() -> list:
     with tempfile.TemporaryDirectory() as tmp:
         os.environ["FLEXWING_CACHE"] = tmp
         try:
-            for fn in (cal.calibrate, cal.predictive, cal.variants):
+            for fn in (cal.calibrate, cal.predictive, cal.variants, bands.flights):
                 fn.cache_clear()
             tc = once(cal.calibrate)
             res = cal.calibrate()
             tp = once(cal.predictive)
             tv = once(cal.variants)
+            tb = {k: once(lambda k=k: bands.flights(k)) for k in ("spanwise", "chordwise")}
+            nb = {k: len(bands.flights(k)) for k in tb}
         finally:
             if old is None:
                 os.environ.pop("FLEXWING_CACHE", None)
             else:
                 os.environ["FLEXWING_CACHE"] = old
-            for fn in (cal.calibrate, cal.predictive, cal.variants):
+            for fn in (cal.calibrate, cal.predictive, cal.variants, bands.flights):
                 fn.cache_clear()
     n_fl = len(res["design"]) + cal.N_DRAWS
     s = res["summary"]
@@ -193,6 +196,18 @@ def calibration_rows() -> list:
                                      f"({2 * cal.N_DRAWS / tp[0]:.1f} per second)"))
     rows.append(entry("calibration: likelihood variants (emulator chains)", tv, None,
                       note=f"{len(cal.VARIANTS)} chains"))
+    for k, t_k in tb.items():
+        fams, grid = bands._GRIDS[k]
+        n_flown = nb[k] - (len(fams) - 1) * (nb[k] // (len(fams) * len(grid)))
+        fig = "3(d)" if k == "spanwise" else "6(b, c)"
+        note = (f"{n_flown} flights ({n_flown / t_k[0]:.0f} per second, "
+                f"{n_flown / max(t_k[1], 1e-9):.0f} per CPU second)")
+        rows.append(entry(f"calibration: {k} band sweeps (Fig. {fig}), all cores", t_k, None,
+                          note=note))
+    total = tc[0] + tp[0] + tv[0] + sum(t[0] for t in tb.values())
+    rows.append(entry("calibration and bands together (cold book's added time)",
+                      (total, tc[1] + tp[1] + tv[1] + sum(t[1] for t in tb.values())), None,
+                      note="budget of #24: <= 30 s on 2 cores"))
     for r in rows[1:]:
         print(f"{r['name']}: {_fmt(r['seconds'])}; {r['note']}", flush=True)
     return rows

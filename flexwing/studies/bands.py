@@ -8,7 +8,9 @@ Every posterior draw of :func:`flexwing.studies.calibration.predictive` (``N_DRA
 with its importance weight) flies every design of a band grid with its own coefficients
 theta = (C_L, C_R, C_D, e, mu) and from its own release height H = H_glide + d, d the depth of
 the draw's own terminal glide line at x = 0 (column ``H`` of ``predictive``), as ``predictive``
-does for the control. A draw that failed there (weight 0) is not flown; a flight that fails
+does for the control. A draw that failed there (weight 0) is not flown; at ratio 1 the
+families of a kind are the same uniform plate, flown once per draw and entered for each
+family; a flight that fails
 (a hinge that folds, an integrator that gives up, a chordwise wing that does not settle into
 tumbling within the long fall) keeps weight 0 for that design and its reason in ``status``.
 
@@ -124,10 +126,16 @@ def flights(kind: str) -> pd.DataFrame:
     kind = _check_kind(kind)
     families, grid = _GRIDS[kind]
     draws = _draws()
+    # at ratio 1 every family of a kind is the same uniform plate: flown once, for the first
     tasks = [(int(d["draw"]), [float(d[n]) for n in calibration.PARAMETERS], float(d["H"]), fam,
               float(r))
-             for _, d in draws.iterrows() for fam in families for r in grid]
-    df = pd.DataFrame(calibration._pmap(_ONE[kind], tasks))
+             for _, d in draws.iterrows() for fam in families for r in grid
+             if r < 1 or fam == families[0]]
+    rows = calibration._pmap(_ONE[kind], tasks)
+    rows += [dict(row, family=fam) for row in rows if row["ratio"] >= 1
+             for fam in families[1:]]
+    df = pd.DataFrame(rows).sort_values(["draw", "family", "ratio"], kind="stable",
+                                        ignore_index=True)
     w = dict(zip(draws["draw"], draws["weight"], strict=True))
     df["weight"] = np.where(df["status"] == "ok", df["draw"].map(w), 0.0)
     return df

@@ -1,0 +1,121 @@
+"""The calibrated model's bands of the trend figures (flexwing.studies.bands): a band brackets
+the posterior median, is wide where the coefficients matter, keeps failed flights at weight
+zero with their reason, and names bad input."""
+
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+import pytest  # noqa: E402
+
+from flexwing.present import figures, figures_calibration  # noqa: E402
+from flexwing.registry import checks  # noqa: E402
+from flexwing.studies import bands, calibration  # noqa: E402
+
+figures.apply_style()
+KINDS = ("spanwise", "chordwise")
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_every_draw_flies_every_design_of_the_grid(kind):
+    fl = bands.flights(kind)
+    fams, grid = bands._GRIDS[kind]
+    n_draws = int((calibration.predictive()["weight"] > 0).sum())
+    assert len(fl) == n_draws * len(fams) * len(grid)
+    assert fl["draw"].nunique() == n_draws
+    bad = fl[fl["status"] != "ok"]
+    assert (bad["weight"] == 0).all()          # a failed flight keeps weight 0 ...
+    assert bad["status"].str.len().gt(10).all()  # ... and its reason
+    assert (fl.loc[fl["status"] == "ok", "weight"] > 0).all()
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_band_brackets_its_median_and_is_wide_where_coefficients_matter(kind):
+    for col in bands.COLUMNS[kind]:
+        b = bands.band(kind, col)
+        has = b[np.isfinite(b["low"])]
+        assert len(has) >= len(b) // 2
+        assert (has["low"] <= has["median"]).all() and (has["median"] <= has["high"]).all()
+        # the coefficients change every flight: a band of zero width would be a bug
+        assert (has["high"] - has["low"] > 0).all()
+        assert ((b["flying"] >= 0) & (b["flying"] <= 1 + 1e-12)).all()
+        assert b.loc[b["flying"] < bands.MIN_FLYING, "low"].isna().all()
+
+
+def test_the_control_band_is_the_calibrations():
+    """The wing at ratio 1 is the control from the same H: its range band is the weighted
+    model quantiles of the calibration's control range (a prefix reading, to 1 mm)."""
+    lo, med, hi = calibration.model_quantiles("range")
+    for kind in KINDS:
+        b = bands.band(kind, "range")
+        c = b[np.isclose(b["ratio"], 1.0)].iloc[0]
+        assert c["low"] == pytest.approx(lo, abs=1e-3)
+        assert c["median"] == pytest.approx(med, abs=1e-3)
+        assert c["high"] == pytest.approx(hi, abs=1e-3)
+
+
+def test_band_of_names_bad_input():
+    fl = bands.flights("chordwise")
+    with pytest.raises(ValueError, match="column = 'weight' is not a value column"):
+        bands.band_of(fl, "weight")
+    with pytest.raises(ValueError, match="min_flying = 2"):
+        bands.band_of(fl, "range", min_flying=2)
+    with pytest.raises(ValueError, match="kind"):
+        bands.band("sideways", "range")
+    with pytest.raises(ValueError, match="column of the spanwise band"):
+        bands.band("spanwise", "transient")
+
+
+def test_band_of_drops_a_design_too_few_draws_fly():
+    df = pd.DataFrame({"draw": [0, 1, 2, 3], "family": ["f"] * 4, "ratio": [0.5] * 4,
+                       "status": ["ok", "ok", "folded", "folded"],
+                       "weight": [0.2, 0.2, 0.0, 0.0], "range": [1.0, 2.0, math.nan, math.nan]})
+    b = bands.band_of(df, "range")  # draws 2, 3 carry weight 0: total is 0.4, all of it flies
+    assert b["flying"].iloc[0] == pytest.approx(1.0)
+    assert b["n_failed"].iloc[0] == 2 and b["failure"].iloc[0] == "folded"
+    assert 1.0 <= b["low"].iloc[0] <= b["high"].iloc[0] <= 2.0
+    b = bands.band_of(df.assign(weight=[0.2, 0.2, 0.3, 0.3]), "range")
+    assert b["flying"].iloc[0] == pytest.approx(0.4) and math.isnan(b["low"].iloc[0])
+
+
+def test_trend_verdicts_are_computed_for_every_statement():
+    t = checks.band_trends()
+    assert len(t) == len(checks.BAND_TRENDS)
+    assert t["outcome"].isin(figures_calibration.OUTCOMES).all()
+    assert ((t["share with the same verdict"] >= 0) & (t["share with the same verdict"]
+                                                        <= 1 + 1e-12)).all()
+    cont = t[np.isfinite(t["low"])]
+    assert ((cont["low"] <= cont["median"]) & (cont["median"] <= cont["high"])).all()
+    # the outcome follows the share, not a hand-written word
+    for _, r in t.iterrows():
+        s = r["share with the same verdict"]
+        assert (r["outcome"] == "holds across the band") == (s >= 0.975)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_summary_counts_add_up(kind):
+    s = figures_calibration.band_summary(kind)
+    assert sum(s[o] for o in figures_calibration.OUTCOMES) == s["n_trends"]
+    for col in bands.COLUMNS[kind]:
+        c = s[col]
+        assert c["inside"] + c["above"] + c["below"] == c["n"] > 0
+
+
+def test_band_figures_follow_the_house_style():
+    from test_figures import check_house_style
+
+    from flexwing import studies
+    from flexwing.paper import designs
+
+    sw = {f: studies.paper.spanwise_sweep(f) for f in designs.SPANWISE}
+    check_house_style(figures.spanwise_performance(sw, band=bands.bands("spanwise")))
+    df = studies.paper.chordwise_all()
+    b = bands.bands("chordwise")
+    check_house_style(figures.range_vs_inertia(df, band=b["range"]))
+    check_house_style(figures.transient_vs_inertia(df, checks.transient_fit(),
+                                                   band=b["transient"]))
+    with pytest.raises(ValueError, match="band is missing the columns"):
+        figures.range_vs_inertia(df, band=b["range"].drop(columns=["low"]))
