@@ -167,6 +167,8 @@ def band_summary(kind: str) -> dict:
                widest_low=float(rb["low"].iloc[k]), widest_high=float(rb["high"].iloc[k]))
     for o in OUTCOMES:
         out[o] = int((t["outcome"] == o).sum())
+    for col in bands.COLUMNS[kind]:
+        out[col] = bands.line_inside(kind, col)
     n_rev = out["reversed across the band"]
     out["trend_moves"] = ("reverses none of the trend verdicts" if n_rev == 0 else
                           f"reverses {n_rev} of the trend verdicts")
@@ -174,6 +176,4 @@ def band_summary(kind: str) -> dict:
     out["range_moves"] = ("lengthens the flights" if below > above else
                           "shortens the flights" if above > below else
                           "leaves the flights' lengths balanced about the line")
-    for col in bands.COLUMNS[kind]:
-        out[col] = bands.line_inside(kind, col)
     return out
