@@ -53,7 +53,11 @@ def glue_outputs(nb) -> dict:
         for o in cell.get("outputs", []):
             meta = o.get("metadata", {}).get("scrapbook")
             if meta and "name" in meta:
-                out[meta["name"]] = {k: v for k, v in o.get("data", {}).items()
+                # myst-nb stores each glued value under its scrapbook prefix
+                # ("application/papermill.record/text/plain")
+                prefix = meta.get("mime_prefix", "")
+                data = {k.removeprefix(prefix): v for k, v in o.get("data", {}).items()}
+                out[meta["name"]] = {k: v for k, v in data.items()
                                      if k in ("text/plain", "text/markdown", "text/latex")}
     return out
 
@@ -203,6 +207,10 @@ def main(argv) -> int:
                 bad += compare_book(ref_book, json.loads(glued.read_text()))
             failures[mode] = bad
     n_book = sum(len(v) for v in (ref_book or {}).values())
+    if book and n_book == 0:
+        print("perturb: no printed book value was found in the execution cache (glue outputs "
+              "not recognised); the book comparison would compare nothing")
+        return 2
     for mode, bad in failures.items():
         print(f"perturb: FLEXWING_PERTURB={mode}: "
               + ("every printed number and verdict unchanged" if not bad else

@@ -352,6 +352,11 @@ FACTORIES = {
     "thick_middle": thick_middle,
 }
 
+#: The tip design the paper calls optimal ("with optimal performance for L_r / L = 0.75"), the
+#: wing of its central claim: the calibration flies it under every posterior draw, the
+#: central-claim chapter builds its budget and its rigid-tip twin around it.
+OPTIMAL_TIPS = 0.75
+
 # The ratios at which Table 1 is rebuilt. The paper's text does not list its tested wings:
 # lambda = 0.75 is quoted (Flight performance) and the text discusses L_r/L down to ~0.25 and
 # W_r/W below 0.4; the other values are flexwing's choice of a regular grid.

@@ -229,7 +229,7 @@ def _forward_u(u):
     return forward(theta_of(u))
 
 
-def _pmap(fn, items) -> list:
+def pmap(fn, items) -> list:
     """``[fn(x) for x in items]`` over all cores (results in order, identical to serial)."""
     items = list(items)
     n = min(os.cpu_count() or 1, len(items))
@@ -349,7 +349,7 @@ def sobol(n: int, lo, hi, seed: int) -> np.ndarray:
 
 
 def _fly_design(u) -> pd.DataFrame:
-    return pd.DataFrame(_pmap(_forward_u, list(u)))
+    return pd.DataFrame(pmap(_forward_u, list(u)))
 
 
 # ------------------------------------------------------------------------------- the sampler
@@ -409,7 +409,7 @@ def _posterior_box(u, widen: float = 0.25):
     return lo, hi
 
 
-def _weighted_quantile(x, w, q):
+def weighted_quantile(x, w, q):
     x, w = np.asarray(x, float), np.asarray(w, float)
     keep = np.isfinite(x) & (w > 0)
     x, w = x[keep], w[keep]
@@ -496,7 +496,7 @@ def monte_carlo_error(result: dict | None = None) -> dict:
             for i, n in enumerate(PARAMETERS)}
 
 
-def _range_at(df: pd.DataFrame, H: float) -> float:
+def range_at(df: pd.DataFrame, H: float) -> float:
     """x where the flight first reaches z = -H (the prefix of a longer fall is the flight from
     H: same release, same equations), linear between output samples 1 ms apart."""
     z, x = df["z"].to_numpy(), df["x"].to_numpy()
@@ -517,15 +517,15 @@ def _predict_one(u) -> dict:
         H = release.glide_height() + d
         H_loo_c = release.glide_height("flight.control") + d
         H_loo_t = release.glide_height("flight.tips075") + d
-        tips = simulate.fly(designs.Wing("flexible_tips", 0.75, paper), H=FALL, paper=paper,
+        tips = simulate.fly(designs.Wing("flexible_tips", designs.OPTIMAL_TIPS, paper), H=FALL, paper=paper,
                             rtol=RTOL)
         tt = metrics.terminal(tips.df, tips.wing.W, tips.wing.V_g)
         early = ctrl.df[ctrl.df["z"] >= -H]  # the flight from H is the fall's prefix
         out.update(beta=tc["beta"], V=tc["V"], Omega=tc["Omega"], St=tc["St"], H=H,
                    peak_g=float(early["acceleration"].max() / paper.materials.g),
-                   range=_range_at(ctrl.df, H), range_loo=_range_at(ctrl.df, H_loo_c),
-                   tips_beta=tt["beta"], tips_range=_range_at(tips.df, H),
-                   tips_range_loo=_range_at(tips.df, H_loo_t))
+                   range=range_at(ctrl.df, H), range_loo=range_at(ctrl.df, H_loo_c),
+                   tips_beta=tt["beta"], tips_range=range_at(tips.df, H),
+                   tips_range_loo=range_at(tips.df, H_loo_t))
         out["gain"] = 100 * (out["tips_range"] / out["range"] - 1)
     except (errors.FlightError, ValueError, IndexError) as exc:
         out["status"] = f"{type(exc).__name__}: {exc}"
@@ -538,7 +538,7 @@ def predictive() -> pd.DataFrame:
     range) and the L_r/L = 0.75 tip wing (beta, range, leave-one-out range, gain over the
     control), with the draw's importance weight; H = H_glide + d with the draw's own d."""
     r = calibrate()
-    rows = _pmap(_predict_one, list(r["u_draws"]))
+    rows = pmap(_predict_one, list(r["u_draws"]))
     df = pd.DataFrame(rows)
     w = np.where(df["status"] == "ok", r["weights"], 0.0)
     df["weight"] = w / w.sum()
@@ -571,7 +571,7 @@ def _interval(y, w, sigma, level, rng):
     z = rng.standard_normal((len(y), N_NOISE))
     noise = (sigma if sigma is not None else RANGE_REL_SIGMA * np.abs(y)[:, None]) * z
     a = (1 - level) / 2
-    return _weighted_quantile((y[:, None] + noise).ravel(), np.repeat(w, N_NOISE), [a, 1 - a])
+    return weighted_quantile((y[:, None] + noise).ravel(), np.repeat(w, N_NOISE), [a, 1 - a])
 
 
 def _check_row(row_id: str) -> str:
@@ -658,7 +658,7 @@ def model_quantiles(column: str, levels=(0.025, 0.5, 0.975)) -> list[float]:
     df = predictive()
     if column not in df:
         raise ValueError(f"column = {column!r} is not one of {list(df.columns)}")
-    return [float(v) for v in _weighted_quantile(df[column], df["weight"], list(levels))]
+    return [float(v) for v in weighted_quantile(df[column], df["weight"], list(levels))]
 
 
 def tip_gain() -> dict:

@@ -70,14 +70,15 @@ from flexwing.flight import release, simulate
 from flexwing.models import added_mass
 from flexwing.paper import designs, quoted
 from flexwing.paper.constants import PAPER, Paper
+from flexwing.studies import calibration
 from flexwing.studies.paper import control_flight, spanwise_sweep
 from flexwing.studies.tunnel import flutter_extension, induced_drag_cut
 
 #: The tip-flexible designs of the budget (the tunnel chapter's extension grid, so that the
 #: model's tip excursion of :func:`flexwing.studies.tunnel.flutter_extension` joins row by row).
 BUDGET_GRID = tuple(round(0.05 * k, 2) for k in range(1, 20))
-#: The wing the paper calls optimal ("with optimal performance for L_r / L = 0.75").
-OPTIMAL = 0.75
+#: The wing the paper calls optimal (its one place: :data:`flexwing.paper.designs.OPTIMAL_TIPS`).
+OPTIMAL = designs.OPTIMAL_TIPS
 #: The registry rows whose quoted numbers anchor the flutter reading: the longest tip the paper
 #: names, the tunnel speed without flutter and the one with it.
 TUNNEL_ANCHOR = {"L_hat": "s_stiff.L_long", "quiet": "tunnel.V_weak", "flutter": "tunnel.V_strong"}
@@ -314,6 +315,49 @@ def rigid_tip_control(lam: float = OPTIMAL) -> pd.DataFrame:
     df["layout effect (%)"] = 100 * (df["rigid tips (m)"] / df["control (m)"] - 1)
     df["flexibility effect (%)"] = 100 * (df["flexible tips (m)"] / df["rigid tips (m)"] - 1)
     return df
+
+
+def _rigid_twin_one(args) -> float:
+    """Range of the rigid-tip twin under one posterior draw ``u``, from that draw's ``H``."""
+    u, H = args
+    paper = calibration.paper_for(calibration.theta_of(u))
+    f = simulate.fly(designs.Wing("flexible_tips", OPTIMAL, paper),
+                     H=calibration.FALL, paper=paper, rtol=calibration.RTOL,
+                     stiffness_factor=RIGID_TIP_FACTOR)
+    return calibration.range_at(f.df, H)
+
+
+@persistent
+def rigid_tip_calibrated() -> pd.DataFrame:
+    """The missing control in the calibrated model: for each posterior draw of the calibration
+    that the calibration flew (:func:`flexwing.studies.calibration.predictive`, with its
+    importance weight), the tip design with rigid tips (hinge stiffness x ``RIGID_TIP_FACTOR``)
+    from the draw's own release height, beside the same design flexible and the control of
+    that draw. A draw whose flights failed keeps weight 0."""
+    df = calibration.predictive()
+    ok = df["status"] == "ok"
+    todo = [(u, H) for u, H, good in zip(calibration.calibrate()["u_draws"], df["H"], ok,
+                                         strict=True) if good]
+    ranges = iter(calibration.pmap(_rigid_twin_one, todo))
+    out = pd.DataFrame({"weight": df["weight"], "control (m)": df["range"],
+                        "flexible tips (m)": df["tips_range"]})
+    out["rigid tips (m)"] = [next(ranges) if good else math.nan for good in ok]
+    out["layout effect (%)"] = 100 * (out["rigid tips (m)"] / out["control (m)"] - 1)
+    out["flexibility effect (%)"] = 100 * (out["flexible tips (m)"] / out["rigid tips (m)"] - 1)
+    return out
+
+
+def calibrated_effect(column: str = "flexibility effect (%)",
+                      levels=(0.025, 0.5, 0.975)) -> list[float]:
+    """Weighted quantiles (default: 95 % interval and median) of ``column`` of
+    :func:`rigid_tip_calibrated` over the posterior draws."""
+    df = rigid_tip_calibrated()
+    if column not in ("layout effect (%)", "flexibility effect (%)"):
+        raise ValueError(f"column = {column!r}; the allowed values are 'layout effect (%)', "
+                         "'flexibility effect (%)'")
+    ok = df["weight"] > 0
+    return [float(v) for v in calibration.weighted_quantile(df.loc[ok, column],
+                                                            df.loc[ok, "weight"], list(levels))]
 
 
 def layout_effect_max() -> float:
