@@ -1,7 +1,8 @@
 """The cached computations of the chapters, one module per topic: the paper's own results
 (``paper``), the wind tunnel and its flutter extension (``tunnel``), the coupled wing
-(``coupled``), added mass with the APW plate (``added_mass``) and the central claim put to a
-physical test (``central_claim``).
+(``coupled``), added mass with the APW plate (``added_mass``), the central claim put to a
+physical test (``central_claim``), the calibration of the model against the measurements
+(``calibration``) and the detectors that read a chordwise flight (``detectors``).
 
 Reached through the package, ``from flexwing import studies`` then ``studies.paper.X``, so that a
 study never shares a name with the model of the same topic (``flexwing.models.coupled``). A study
@@ -13,6 +14,7 @@ from flexwing.studies import (  # noqa: F401
     calibration,
     central_claim,
     coupled,
+    detectors,
     paper,
     tunnel,
 )
