@@ -305,3 +305,13 @@ def test_peer_and_apw_checks_are_reproduced():
     df = claims.evaluate(rows)
     bad = df[df["verdict"] != "reproduced"][["id", "flexwing", "verdict"]]
     assert bad.empty, bad.to_string()
+
+
+def test_what_if_level_merges_only_the_irregular_regimes():
+    from flexwing.studies import added_mass as am_study
+
+    assert am_study.coarse_regime("chaotic") == am_study.coarse_regime("periodic mixture")
+    assert {am_study.coarse_regime(r) for r in am_study.FINE_REGIMES} == {
+        "fluttering", "tumbling, period one", "tumbling, period two", "irregular", "other"}
+    with pytest.raises(ValueError, match="regime"):
+        am_study.coarse_regime("tumbling")

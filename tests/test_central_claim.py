@@ -113,6 +113,7 @@ def test_meander_amplitude_gives_the_deficit():
     (lambda: cc.meander_circulation(-1.0, 0.2), "A_over_R"),
     (lambda: cc.flexibility_effect("rigid"), "model"),
     (lambda: cc.budget_row(0.33), "L_r/L"),
+    (lambda: cc.calibrated_effect("range (m)"), "column"),
 ])
 def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):
@@ -125,3 +126,22 @@ def test_rigid_tip_control_flies_the_control_in_every_model():
     assert (df["layout effect (%)"].abs() < 0.01).all()
     # the flexible wing differs from its rigid-tip twin in the hinged models
     assert (df.loc[["articulated", "coupled"], "flexibility effect (%)"].abs() > 0).all()
+
+
+def test_rigid_tip_twin_in_the_calibrated_model_flies_each_draws_control():
+    """Under every posterior draw the stiffened tips converge to the rigid plate, which with
+    equal mass and I is the control of that draw; the flexible column is the calibration's own
+    tip wing, and the weights are the calibration's."""
+    df = cc.rigid_tip_calibrated()
+    pred = studies.calibration.predictive()
+    ok = df["weight"] > 0
+    assert ok.sum() >= len(df) // 2
+    assert (df.loc[ok, "layout effect (%)"].abs() < 0.01).all()
+    assert df["flexible tips (m)"].equals(pred["tips_range"])
+    assert df["weight"].sum() == pytest.approx(1.0)
+    lo, med, hi = cc.calibrated_effect()
+    assert lo <= med <= hi
+    # the flexible wing's gain over its rigid twin is the calibration's gain over the control,
+    # less the (vanishing) layout effect
+    gain = studies.calibration.tip_gain()
+    assert med == pytest.approx(gain["median"], abs=0.01)

@@ -45,6 +45,7 @@ FIXTURE = {
     "table1.m": (1.3, "input", "1.30", "g"),
     "ext.central.flutter_in_flight": (0.25, "differs", "> 1", "1"),
     "ext.central.flexibility_coupled": (-0.5, "differs", "15", "%"),
+    "ext.central.flexibility_calibrated": (-0.1, "differs", "15", "%"),
     "ext.central.extension_top": (3.0, "differs", "15", "%"),
     "ext.central.resolution": (6.0, "reproduced", "< 15", "%"),
     "ext.central.layout_alone": (0.0, "reproduced", "0", "%"),

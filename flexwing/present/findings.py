@@ -279,7 +279,9 @@ def central_claim(r: Rows) -> Finding:
         f"Put to a physical test, flutter does not explain the 15 % gain at $L_r/L$ = 0.75: "
         f"in flight its tips {flutter} the reduced velocity at which the paper's own tunnel saw "
         f"no flutter ({verdict_words(r.verdict('ext.central.flutter_in_flight'))}); the same "
-        f"wing with rigid tips {twin}, and flexibility's share of the gain is {flex:+.2f} %; "
+        f"wing with rigid tips {twin}, and flexibility's share of the gain is {flex:+.2f} % "
+        f"in the coupled model and {_pct(r.value('ext.central.flexibility_calibrated'))} % "
+        f"with the coefficients calibrated to the control; "
         f"the tunnel's largest deficit credited as pure drag saving buys "
         f"{_pct(r.value('ext.central.extension_top'))} %; seven drops per wing resolve "
         f"differences above {r.value('ext.central.resolution'):.1f} % if the quoted ±1° is one "
@@ -305,7 +307,8 @@ USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.r
             "ext.added_mass.control.beta", "ext.added_mass.control.range",
             "flight.tips075.gain", "span.significant_decrease", "ext.central.flutter_in_flight",
             "ext.central.flexibility_coupled", "ext.central.extension_top",
-            "ext.central.resolution", "ext.central.layout_alone")
+            "ext.central.resolution", "ext.central.layout_alone",
+            "ext.central.flexibility_calibrated")
 
 
 def _call(f, rows: Rows, fold_below: float | None):
@@ -563,6 +566,20 @@ CHAPTERS: dict[str, Chapter] = {
         lambda r: ("Weak: the measured circulations are not in the text, and a quasi-steady "
                    "model has no tip vortex; flexwing tests the premises and a labelled model "
                    "extension, not the mechanism itself.")),
+    "central_claim": Chapter(
+        lambda r: (f"Wings with flexible tips at $L_r/L$ = 0.75 fly about "
+                   f"{_stated(r, 'flight.tips075.gain')} % farther than the rigid control; "
+                   f"the paper's model cannot explain it, and flutter weakening the tip "
+                   f"vortex is the candidate mechanism."),
+        lambda r: ("An extension of flexwing's own: beam theory with a 2-D added-mass estimate, "
+                   "the paper's own tunnel observations as the flutter anchor, a resolution "
+                   "estimate that rests on reading the quoted ±1° as one flight's scatter, and a "
+                   "rigid-tip twin flown in every model flexwing has, the calibrated one "
+                   f"included (where flexibility owns "
+                   f"{_pct(r.value('ext.central.flexibility_calibrated'))} % of range: "
+                   f"{_verdict_of(r, 'ext.central.flexibility_calibrated')} from the claimed "
+                   "gain). The models have no tip vortex, so they bound the mechanism; they "
+                   "do not test it.")),
     "coupled": Chapter(
         lambda r: ("Nothing directly: this chapter asks whether the paper's spanwise "
                    "statements survive when the articulated wing is made a consistent "

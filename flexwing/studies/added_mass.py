@@ -434,16 +434,35 @@ WHAT_IF_CASES = (("elliptic plate, I = m a^2/4 (as derived; = peer)", "ellipse",
                  ("weight along the chord sign-reversed", "ellipse", "gravity_mirrored"))
 
 
+#: The what-if table compares regimes at the level its question needs (which one-term change
+#: keeps APW's Fig. 3): "chaotic" and "periodic mixture" are one class there, "irregular". The
+#: split between them rests on finding a period of up to ``N_MAX`` crossings in a finite tail,
+#: which a last-bit change of a run can flip where a periodic window sits inside chaos (the
+#: perturbation test, ``make perturb``, found it so for the rectangular plate at I* = 2.2); the
+#: registry's rows on the model as derived keep the fine labels, which no perturbation moves.
+IRREGULAR = ("periodic mixture", "chaotic")
+
+
+def coarse_regime(regime: str) -> str:
+    """``regime`` of ``FINE_REGIMES`` at the what-if table's level (``IRREGULAR`` merged)."""
+    if regime not in FINE_REGIMES:
+        raise ValueError(f"regime = {regime!r}; the allowed values are {FINE_REGIMES}")
+    return "irregular" if regime in IRREGULAR else regime
+
+
 def what_if_table() -> pd.DataFrame:
-    """flexwing's fine regime at each I* of APW's Fig. 3 for the mapping both codes use and for
-    each one-term change, with the number of the six published regimes each one gives."""
+    """flexwing's regime at each I* of APW's Fig. 3 for the mapping both codes use and for
+    each one-term change, at the level of :func:`coarse_regime`, with the number of the six
+    published regimes (at the same level) each one gives."""
     rows = []
     for label, inertia, what_if in WHAT_IF_CASES:
         df = fig3_table(inertia, what_if)
+        got = df["regime"].map(coarse_regime)
+        published = df["published (APW Fig. 3)"].map(coarse_regime)
         row = {"variant": label}
-        for _, r in df.iterrows():
-            row[f"I* = {r['I*']:g}"] = r["regime"]
-        row["agrees with Fig. 3"] = int((df["regime"] == df["published (APW Fig. 3)"]).sum())
+        for I_star, r in zip(df["I*"], got, strict=True):
+            row[f"I* = {I_star:g}"] = r
+        row["agrees with Fig. 3"] = int((got == published).sum())
         rows.append(row)
     return pd.DataFrame(rows)
 
