@@ -517,8 +517,8 @@ def _predict_one(u) -> dict:
         H = release.glide_height() + d
         H_loo_c = release.glide_height("flight.control") + d
         H_loo_t = release.glide_height("flight.tips075") + d
-        tips = simulate.fly(designs.Wing("flexible_tips", designs.OPTIMAL_TIPS, paper), H=FALL, paper=paper,
-                            rtol=RTOL)
+        tips = simulate.fly(designs.Wing("flexible_tips", designs.OPTIMAL_TIPS, paper), H=FALL,
+                            paper=paper, rtol=RTOL)
         tt = metrics.terminal(tips.df, tips.wing.W, tips.wing.V_g)
         early = ctrl.df[ctrl.df["z"] >= -H]  # the flight from H is the fall's prefix
         out.update(beta=tc["beta"], V=tc["V"], Omega=tc["Omega"], St=tc["St"], H=H,
