@@ -777,7 +777,7 @@ def band_trends() -> pd.DataFrame:
         same = np.array([np.isfinite(v) and bool(test(v)) == paper_ok for v in vals])
         share = float(ws[same].sum())
         q = ([math.nan] * 3 if row_id in _SIGN_ROWS else
-             calibration._weighted_quantile(vals, ws, [0.025, 0.5, 0.975]))
+             calibration.weighted_quantile(vals, ws, [0.025, 0.5, 0.975]))
         rows.append({"kind": kind, "statement": text, "row": row_id,
                      "measure, paper's coefficients": paper_value, "verdict, paper's coefficients":
                      "holds" if paper_ok else "fails",

@@ -100,7 +100,7 @@ def _chord_one(task) -> dict:
            "range": math.nan, "beta": math.nan, "transient": math.nan}
     try:
         g = simulate.fly(wing, H=sweeps.LONG_FALL, paper=paper, rtol=calibration.RTOL)
-        row["range"] = calibration._range_at(g.df, H)
+        row["range"] = calibration.range_at(g.df, H)
         term = metrics.terminal(g.df, g.wing.W, g.wing.V_g)
         row.update(beta=float(term["beta"]),
                    transient=float(metrics.transient_duration(g.df, term["beta"])))
@@ -122,7 +122,7 @@ def flights(kind: str) -> pd.DataFrame:
     """Every design of the band grid of ``kind`` ("spanwise" or "chordwise") flown under every
     posterior draw that can fly (one row each, with the draw's ``weight``; a failed flight has
     weight 0 and its reason in ``status``). Spread over all cores
-    (:func:`flexwing.studies.calibration._pmap`)."""
+    (:func:`flexwing.studies.calibration.pmap`)."""
     kind = _check_kind(kind)
     families, grid = _GRIDS[kind]
     draws = _draws()
@@ -131,7 +131,7 @@ def flights(kind: str) -> pd.DataFrame:
               float(r))
              for _, d in draws.iterrows() for fam in families for r in grid
              if r < 1 or fam == families[0]]
-    rows = calibration._pmap(_ONE[kind], tasks)
+    rows = calibration.pmap(_ONE[kind], tasks)
     rows += [dict(row, family=fam) for row in rows if row["ratio"] >= 1
              for fam in families[1:]]
     df = pd.DataFrame(rows).sort_values(["draw", "family", "ratio"], kind="stable",
@@ -159,7 +159,7 @@ def band_of(df: pd.DataFrame, column: str, levels=LEVELS, min_flying: float = MI
         ok = np.isfinite(g[column].to_numpy(float)) & (g["weight"].to_numpy(float) > 0)
         flying = float(g["weight"][ok].sum() / total) if total > 0 else 0.0
         q = ([math.nan] * len(levels) if flying < min_flying or not ok.any() else
-             [float(v) for v in calibration._weighted_quantile(g[column], g["weight"], levels)])
+             [float(v) for v in calibration.weighted_quantile(g[column], g["weight"], levels)])
         bad = g[g["status"] != "ok"]
         rows.append({"family": fam, "ratio": float(r), "low": q[0], "median": q[len(q) // 2],
                      "high": q[-1], "flying": flying, "n_failed": int(len(bad)),
