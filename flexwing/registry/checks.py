@@ -721,7 +721,7 @@ BAND_TRENDS = (
     ("no flexible-base wing outperforms the control (the base's half of the row)",
      "span.no_outperform", "spanwise",
      _best_over_control("flexible_base"), lambda v: v <= _NO_GAIN),
-    ("flexible tips: the range falls at every step of decreasing L_r/L", "span.gradual_tips",
+    ("flexible tips: the range falls at every step towards wider flexible tips", "span.gradual_tips",
      "spanwise", _span_monotonic("flexible_tips"), lambda v: v == 1),
     ("thick edges: the range falls at every step of increasing I*", "chord.monotonic_edges",
      "chordwise", _chord_monotonic("thick_edges"), lambda v: v == -1),
