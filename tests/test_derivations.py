@@ -15,31 +15,100 @@ BOOK = ROOT / "book"
 sys.path.insert(0, str(ROOT / "tools"))
 
 
-def _labels_in_book():
-    text = "\n".join(p.read_text() for p in BOOK.glob("*.md"))
-    return set(re.findall(r"```\{glue:math\}[^\n]*\n:label: (eq-[a-z0-9-]+)", text))
+def _shown_on(chapter):
+    """The derivations a chapter shows with ``derivation(...)``, evaluated."""
+    from flexwing.derive import panes, scaling  # noqa: F401  (names the calls use)
+
+    src = (BOOK / f"{chapter}.md").read_text()
+    calls = re.findall(r"^derivation\((.+)\)\s*$", src, flags=re.M)
+    return [eval(c, {"scaling": scaling, "panes": panes}) for c in calls]  # noqa: S307
 
 
-def test_every_result_has_a_numbered_equation_in_the_book():
-    missing = [r.label for r in derivations.RESULTS if f"eq-{r.label}" not in _labels_in_book()]
-    assert not missing, missing
+def _chapters():
+    return sorted({p.stem for p in BOOK.glob("*.md")})
+
+
+def test_every_result_has_one_label_and_one_number():
+    derivations.check_unique()
+    shown = {}  # label -> chapters that number it
+    for ch in _chapters():
+        for d in _shown_on(ch):
+            for _, lab in d.results():
+                shown.setdefault(lab, []).append(ch)
+    for r in derivations.RESULTS:
+        assert shown.get(r.label) == [r.chapter], (r.label, shown.get(r.label))
+    registered = set(derivations.labels())
+    assert not set(shown) - registered, sorted(set(shown) - registered)  # numbered, unregistered
+    text = "\n".join((BOOK / f"{ch}.md").read_text() for ch in _chapters())
+    twice = [lab for lab in registered if f":label: eq-{lab}\n" in text]
+    assert not twice, twice  # a second equation with a result's anchor would take its number
+
+
+def test_a_missing_or_shared_label_fails():
+    r = derivations.RESULTS[0]
+    with pytest.raises(ValueError, match="names two results"):
+        derivations.check_unique((r, derivations.Result(r.label, "x", "another", r.derivation)))
+    with pytest.raises(ValueError, match="has no label"):
+        derivations.check_unique((derivations.Result("", "x", "nameless", r.derivation),))
+
+
+def test_each_result_is_a_numbered_step_of_its_derivation():
+    for r in derivations.RESULTS:
+        assert r.label in [lab for _, lab in r.derivation().results()], r.label
+        lhs, rhs = r.derived()
+        assert lhs is not None and rhs is not None
+
+
+def test_every_shown_derivation_states_frame_assumptions_and_validity():
+    for ch in _chapters():
+        for d in _shown_on(ch):
+            assert d.frame and d.assumptions and d.validity, (ch, d.title)
+
+
+def test_hinge_on_axis_forms_say_so():
+    from flexwing.derive import panes, scaling
+
+    for fam in ("flexible_tips", "flexible_base"):
+        d = scaling.derive_divergence_threshold(fam)
+        assert "hinge on the spin axis" in d.title and "spin axis" in d.frame
+        h = panes.hinge_derivation(fam)
+        assert "a_x, a_z$ are the lab components" in h.frame
+        assert any("spin axis" in a for a in h.assumptions)
 
 
 def test_every_result_is_compared_with_a_registered_claim():
     for r in derivations.RESULTS:
-        if r.claim is not None:
-            assert claims.get(r.claim).id == r.claim
+        for c in r.claims:
+            assert claims.get(c).id == c
 
 
 def test_results_are_typeset_in_the_papers_notation():
     for r in derivations.RESULTS:
-        tex = r.derived_latex() + " " + r.printed_latex()
+        tex = r.derived_latex() + " " + " ".join(r.printed_latex(p) for p, _ in r.comparisons)
         assert notation.ascii_words(tex) == [], (r.label, tex)
 
 
 def test_labels_are_stable_anchors():
     for lab in derivations.labels():
         assert re.fullmatch(r"[a-z0-9-]+", lab), lab
+    # the anchors of version 0.1.0 still name their results
+    for lab in ("vg", "cy-derived", "moment-ratio-tips", "moment-ratio-base", "bending-flip",
+                "buckling", "divergence-tips", "divergence-base", "tau-linear", "tau-angular",
+                "transition", "hinge-stiffness", "hinge-i-x-tips", "hinge-m-centrif-base"):
+        assert lab in derivations.labels(), lab
+
+
+def test_the_derivation_markdown_numbers_each_result_once():
+    from flexwing.derive import scaling
+    from flexwing.present.book import derivation_markdown
+
+    d = scaling.derive_moment_ratio("flexible_tips")
+    md = derivation_markdown(d)
+    for _, lab in d.results():
+        assert md.count(f":label: eq-{lab}\n") == 1
+        assert f"Result `{lab}`, Eq. {{eq}}`eq-{lab}`" in md
+    assert "**Assumptions.**" in md and "**Frame and reference point.**" in md
+    assert ":label:" not in derivation_markdown(d, book=False)
 
 
 class _FakeBuild:

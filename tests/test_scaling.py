@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 import sympy as sp
 from scipy.integrate import quad
@@ -211,3 +212,98 @@ def test_added_mass_and_broadside_speed_scales():
     ma = S.evaluate(S.ADDED_MASS_NORMAL)
     assert 0.10 < ma / PAPER.planform.m < 0.20
     assert S.evaluate(S.broadside_speed(1)) == pytest.approx(PAPER.materials.V_g, rel=1e-12)
+
+
+# --- centre-of-mass-consistent thresholds -----------------------------------------------------
+def test_free_body_thresholds_reduce_to_the_hinge_on_axis_forms_for_a_heavy_body():
+    """Limit: as the rigid middle's mass grows without bound (n -> oo for the tips) the spin
+    axis stays on the hinge line and the free-body threshold is the hinge-on-axis 12^(1/4)."""
+    nb4 = S.derive_divergence_threshold_free("flexible_tips").result ** 4
+    assert sp.limit(nb4, S.n, sp.oo) == 12
+    d = S.derive_divergence_threshold_free("flexible_base")
+    lhs, moment = d.steps[3][1].lhs, d.steps[3][1].rhs
+    assert str(lhs) == "M_centrif"
+    m_ = sp.Symbol("m")
+    on_axis = sp.limit(moment, m_, sp.oo)
+    assert sp.simplify(on_axis - sp.Symbol("I_x") * S.Omega**2 * sp.sin(S.gamma)
+                       * sp.cos(S.gamma)) == 0
+
+
+def test_free_base_inertia_is_each_halfs_central_inertia_without_a_rigid_part():
+    """Closed form: at L_r/L = 1 a base half is a uniform bar of length L/2 and mass m/2, whose
+    inertia about its own centre is (m/2)(L/2)^2/12."""
+    i_eff = S.derive_divergence_threshold_free("flexible_base").equation("inertia-free-base")[1]
+    m = S.rho_s * (S.n + 1) * S.h_f * S.L * S.W
+    assert sp.simplify(i_eff.subs(S.lam, 1) - (m / 2) * (S.L / 2) ** 2 / 12) == 0
+
+
+def test_free_body_centrifugal_moment_numerically():
+    """Independent check: point masses along a deflected base half at a finite gamma, the spin
+    axis through the numerically found centre of mass, the moment about the hinge summed."""
+    lam, gam, Om = 0.4, 0.35, 40.0
+    vals = S.symbol_values()
+    L, W, sigma, n = vals[S.L], vals[S.W], vals[S.rho_s] * vals[S.h_f], vals[S.n]
+    N = 200000
+    s = (np.arange(N) + 0.5) * (L / 2) / N
+    dm = np.where(s < (1 - lam) * L / 2, sigma, sigma * (1 + n / lam)) * W * (L / 2) / N
+    z = s * np.sin(gam)
+    z_G = 2 * np.sum(dm * z) / (2 * np.sum(dm))  # two mirror halves, nothing else
+    moment = np.sum(dm * Om**2 * (z - z_G) * s * np.cos(gam))
+    i_eff = S.derive_divergence_threshold_free("flexible_base").equation("inertia-free-base")[1]
+    expect = Om**2 * np.sin(gam) * np.cos(gam) * S.evaluate(i_eff, **{"lambda": lam})
+    assert moment == pytest.approx(expect, rel=1e-4)
+
+
+def test_end_load_stiffness_limits_and_the_base_form():
+    k = S.derive_end_load_stiffness().result
+    a_r, ell = sp.Symbol("a_r", positive=True), sp.Symbol("ell", positive=True)
+    assert sp.simplify(k.subs(a_r, 0) - 3 * S.E * S.J / ell) == 0  # end shear alone
+    assert sp.simplify(sp.limit(k, a_r, sp.oo) - S.E * S.J / ell) == 0  # end moment alone
+    kb = S.derive_end_load_stiffness_base().result * (1 - S.lam) * S.L / (S.E * S.J)
+    assert sp.limit(kb, S.lam, 0) == 6 and sp.limit(kb, S.lam, 1) == 2
+    assert 0 < S.end_load_stiffness_matches_paper() < 1
+
+
+def test_end_load_stiffness_numerically():
+    """Independent check: the load point's deflection of a clamped sheet under a load V at a_r
+    beyond its end, by integrating the curvature M(x)/EJ twice (trapezoids)."""
+    EJ, ell, a_r, V = 2.0e-4, 0.03, 0.02, 0.1
+    x = np.linspace(0, ell, 200001)
+    curv = V * (ell + a_r - x) / EJ
+    slope = np.concatenate([[0], np.cumsum((curv[1:] + curv[:-1]) / 2 * np.diff(x))])
+    w = np.concatenate([[0], np.cumsum((slope[1:] + slope[:-1]) / 2 * np.diff(x))])
+    zeta = w[-1] + a_r * slope[-1]
+    k_num = V * (ell + a_r) ** 2 / zeta
+    k = S.derive_end_load_stiffness().result
+    sym = {sp.Symbol("a_r", positive=True): a_r, sp.Symbol("ell", positive=True): ell}
+    assert float(k.subs(sym).subs(S.E * S.J, EJ).subs({S.E: EJ, S.J: 1})) == pytest.approx(
+        k_num, rel=1e-6)
+
+
+def test_heavy_end_threshold_numerically():
+    """Independent check of the pure-couple argument: two degrees of freedom of the sheet's end
+    (deflection delta, slope phi), the sheet's end stiffness matrix, the centrifugal stiffness
+    of a rigid end of point masses about the free body's centre of mass (finite differences of
+    its centrifugal potential); the lowest Omega^2 of the pair against E J/(ell I_G)."""
+    EJ, ell, half, m_r = 3.0e-4, 0.03, 0.04, 2.0e-3
+    kb = EJ / ell**3 * np.array([[12, -6 * ell], [-6 * ell, 4 * ell**2]])
+    r = (np.arange(4000) + 0.5) * half / 4000
+    dm = np.full_like(r, m_r / r.size)
+
+    def potential(q):  # -1/2 sum dm (z - z_G)^2 per Omega^2, G of the two mirror ends
+        z = q[0] + r * q[1]
+        z_G = np.sum(dm * z) / np.sum(dm)
+        return -0.5 * np.sum(dm * (z - z_G) ** 2)
+
+    h, hess = 1e-4, np.zeros((2, 2))
+    for i in range(2):
+        for j in range(2):
+            e_i, e_j = np.eye(2)[i] * h, np.eye(2)[j] * h
+            hess[i, j] = (potential(e_i + e_j) - potential(e_i - e_j) - potential(e_j - e_i)
+                          + potential(-e_i - e_j)) / (4 * h * h)
+    # K_b q = Omega^2 C q with C = -hess (destabilising, positive semidefinite)
+    C = -hess
+    w = np.linalg.eigvals(np.linalg.solve(kb, C))
+    om2 = 1 / max(w.real)
+    I_G = m_r * half**2 / 12
+    assert om2 == pytest.approx(EJ / (ell * I_G), rel=1e-5)

@@ -69,7 +69,8 @@ def _wrap(text: str, width: int = 78) -> str:
 def citation_bibtex(facts: dict, root: Path) -> tuple[str, str]:
     """BibTeX for the book (from CITATION.cff, the one place its citation is written) and for
     each derived result of :data:`flexwing.registry.derivations.RESULTS` (one entry per
-    equation label), with this build's version and commit: (book entry, derivation entries)."""
+    result and its label), with this build's version and commit: (book entry, derivation
+    entries)."""
     import yaml
 
     from flexwing.registry import derivations
@@ -82,11 +83,10 @@ def citation_bibtex(facts: dict, root: Path) -> tuple[str, str]:
     book = (f"@software{{flexwing,\n  author = {{{who}}},\n"
             f"  title = {{{{{_wrap(_bib(cff['title']))}}}}},\n  version = {{{cff['version']}}},\n"
             f"  year = {{{year}}},\n  note = {{{version}; cite it with the paper}}\n}}\n")
-    seen = {}  # label -> the last result of that label (the equation the page numbers)
-    for r in derivations.RESULTS:
-        seen[r.label] = r
+    derivations.check_unique()
     out = []
-    for label, r in seen.items():
+    for r in derivations.RESULTS:
+        label = r.label
         out.append(f"@misc{{flexwing-eq-{label},\n  author = {{{who}}},\n"
                    f"  title = {{{{{_bib(r.what[0].upper() + r.what[1:])}}}}},\n"
                    f"  howpublished = {{Derived in flexwing ({version}),\n"

@@ -43,7 +43,9 @@ SYMBOLS: dict[str, str] = {
     # stiffness and hinges
     "B": "B", "B_f": "B_f", "K": "K", "k_s": "k_s", "q": "q", "zeta": r"\zeta",
     "gamma": r"\gamma", "gammadot": r"\dot{\gamma}", "gammaddot": r"\ddot{\gamma}",
-    "I_x": "I_x",
+    "I_x": "I_x", "I_eff": r"I_\text{eff}", "I_G": "I_G", "z_G": "z_G", "m_r": "m_r",
+    "S_h": "S", "delta": r"\delta", "phi": r"\varphi", "V_e": "V_e", "M_e": "M_e",
+    "K_e": r"K_\text{e}", "a_r": "a_r", "N_c^G": r"N_c^G", "N_c^e": r"N_c^\text{e}",
     # motion
     "V": "V", "V_g": "V_g", "U": "U", "Omega": r"\Omega", "theta": r"\theta",
     "thetadot": r"\dot{\theta}", "thetaddot": r"\ddot{\theta}", "beta": r"\beta",
@@ -152,6 +154,8 @@ def _name_map(expr) -> dict:
 
 def latex(expr, **options) -> str:
     """LaTeX of a sympy object, every symbol spelled as in :data:`SYMBOLS`."""
+    if isinstance(expr, Tex):
+        return str(expr)
     expr = sp.sympify(expr) if not isinstance(expr, sp.Basic) else expr
     names = _name_map(expr)
     if isinstance(expr, sp.Equality):

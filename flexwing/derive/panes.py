@@ -45,6 +45,7 @@ import functools
 
 import sympy as sp
 
+from flexwing.base import notation
 from flexwing.base.cache import persistent
 from flexwing.paper.constants import PAPER
 
@@ -210,3 +211,68 @@ def tip_deflection_ratio(gamma: float = 0.3) -> float:
     k = kinematics()
     tip = _to_state((k["r"] - k["r_c"]).dot(k["zh"]), k).subs({xi: 0, s: L_f / 2})
     return float(sp.simplify((L_f / 2 * sp.sin(ga)) / tip).subs(ga, gamma))
+
+
+_HAT = {k: notation.Tex(rf"\hat{{\boldsymbol{{{k}}}}}") for k in "xyz"}
+
+
+@functools.cache
+def hinge_derivation(family: str):
+    """The steps of :func:`derive_hinge_equation` as a :class:`~flexwing.derive.scaling.
+    Derivation`, its three numbered results labelled ``hinge-i-x-<tag>``,
+    ``hinge-m-inertia-<tag>`` and ``hinge-m-centrif-<tag>`` (tag: tips or base)."""
+    from flexwing.derive.scaling import Derivation
+
+    terms = derive_hinge_equation(family)
+    tag = family.removeprefix("flexible_")
+    X, Y, Z = _HAT["x"], _HAT["y"], _HAT["z"]
+    d = Derivation(f"Hinge terms of the articulated model, {family}", f"hinge-m-centrif-{tag}")
+    layout = ("one sheet, $\\sigma$ per unit area, over $0 \\le s \\le L_f/2$" if tag == "tips"
+              else "one sheet over $0 \\le s \\le L_f/2$, then the rigid part, "
+                   "$\\sigma (1 + n/\\lambda)$ per unit area, out to $s = L/2$")
+    d.context(
+        "Lab frame $(x, z)$, $z$ up, gravity $-g\\boldsymbol{e}_z$; body frame of the middle "
+        "pane: $\\hat{\\boldsymbol{x}}$ chord, $\\hat{\\boldsymbol{y}}$ span, "
+        "$\\hat{\\boldsymbol{z}}$ normal, pitched by $\\theta$ (the wing tumbles about "
+        "$\\hat{\\boldsymbol{y}}$). **Reference point** $\\boldsymbol{r}_c$: the mid-chord point "
+        "of the middle pane at midspan, on the line of the hinges (tips: the centre of the rigid "
+        "middle, hinges at $y_0 = \\pm L_r/2$; base: the middle of the hinge line, $y_0 = 0$). "
+        "$a_x, a_z$ are the lab components of $\\ddot{\\boldsymbol{r}}_c$, the acceleration of "
+        "that point; moments are about the hinge axis through $\\boldsymbol{r}_c + y_0 "
+        "\\hat{\\boldsymbol{y}}$ along $\\hat{\\boldsymbol{x}}$.",
+        [f"a rigid pane turning by $\\gamma$ about its hinge; its mass layout: {layout}",
+         "the middle pane rigid, the motion in the $(x, z)$ plane (no roll or yaw)",
+         "no small angles: every term is exact in $\\gamma$ and $\\theta$",
+         "$M_\\text{centrif}$ is the centrifugal moment of the spin about the axis through "
+         "$\\boldsymbol{r}_c$: the hinge line on the spin axis"],
+        "Exact for the pane's rigid-body motion when $a_x, a_z$ are the acceleration of "
+        "$\\boldsymbol{r}_c$. A model that feeds them the whole wing's force over its mass "
+        "(the acceleration of the centre of mass $G$) puts the hinge on the spin axis through "
+        "$G$; $G$ lies $2 S \\sin\\gamma/m$ off the hinge line, and for a steady spin the "
+        "difference is $-(2 S^2/m)\\,\\dot{\\theta}^2 \\sin\\gamma\\cos\\gamma$ (the free-body "
+        "thresholds of the scaling chapter). The aerodynamic moment and the spring are outside "
+        "these terms.")
+    d.step("a pane point at distance {} from its hinge and chordwise position {}",
+           notation.Tex(r"\boldsymbol{r}"), notation.Tex(
+               rf"\boldsymbol{{r}}_c + \xi {X} + (y_0 + s\cos\gamma)\,{Y} + s\sin\gamma\,{Z}"),
+           s, xi)
+    d.step("the reference point's acceleration in the lab",
+           notation.Tex(r"\ddot{\boldsymbol{r}}_c"),
+           notation.Tex(r"a_x \boldsymbol{e}_x + a_z \boldsymbol{e}_z"))
+    d.step("balance of moments about the hinge axis (d'Alembert), over the pane's mass", sp.Symbol(
+        "0"), notation.Tex(
+            rf"\int [(\boldsymbol{{r}} - \boldsymbol{{r}}_P) \times (\boldsymbol{{g}} - "
+            rf"\ddot{{\boldsymbol{{r}}}})] \cdot {X}\, dm + M_\text{{aero}} - K\gamma - "
+            r"k_s \dot{\gamma}"))
+    d.step("the coefficient of {}: the moment of inertia about the hinge, {}",
+           sp.Symbol("I_x"), terms["I_x"], gadd,
+           notation.Tex(r"I_x = \int s^2\, dm"), label=f"hinge-i-x-{tag}")
+    d.step("the first moment, {}", sp.Symbol("S"), terms["S"],
+           notation.Tex(r"S = \int s\, dm"))
+    d.step("the terms in {} and {}, with {}", sp.Symbol("M_inertia"), terms["M_inertia"],
+           g, sp.Symbol("a"),
+           notation.Tex(rf"\boldsymbol{{a}} \cdot {Z} = -a_x \sin\theta + a_z \cos\theta"),
+           label=f"hinge-m-inertia-{tag}")
+    d.step("the terms in {} (nothing is left over: remainder {})", sp.Symbol("M_centrif"),
+           terms["M_centrif"], thd**2, terms["remainder"])
+    return d

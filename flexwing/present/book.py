@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 from IPython.display import Markdown, Math, display
 
-from flexwing.base import formatting
+from flexwing.base import formatting, notation
 from flexwing.flight import simulate
 from flexwing.paper import designs
 from flexwing.present import figures, findings, scorecard, tables
@@ -58,21 +58,59 @@ def glue(name: str, value, unit: str | None = None, sig: int | None = None, *,
     _glue(name, value)
 
 
-def derivation(d, result: bool = True) -> None:
-    """Show a derivation's steps; glue its result for a numbered equation below.
+def derivation(d) -> None:
+    """Show a derivation: its steps, each numbered result where it arises, then its frame and
+    reference point, its assumptions and its validity conditions.
 
-    The steps (words in ``\\text{}``, symbols through :mod:`flexwing.base.notation`) are displayed
-    without a number. The result is glued as LaTeX under the key ``eq-<label>``, so the page
-    sets it, numbered and with the stable anchor ``eq-<label>``, with::
-
-        ```{glue:math} eq-<label>
-        :label: eq-<label>
-        ```
+    Every numbered result (:meth:`flexwing.derive.scaling.Derivation.results`) is set as one
+    numbered equation with the stable anchor ``eq-<label>``, its label written beside its number
+    (the line above it reads "Result ``label``, Eq. (n)"), so a reader can cite it as
+    "flexwing <version>, Eq. (n) [label]". The steps between results are displayed without a
+    number. In plain Jupyter (no ``FLEXWING_BOOK_BUILD``) the same text is shown with plain
+    ``$$`` math and no numbers.
     """
 
-    display(Math(d.latex(result=False)))
-    if result:
-        glue_math(f"eq-{d.label}", d.result_latex())
+    display(Markdown(derivation_markdown(d, bool(os.environ.get("FLEXWING_BOOK_BUILD")))))
+
+
+def _math_block(tex: str, label: str | None, book: bool) -> str:
+    if not book:
+        return f"$$\n{tex}\n$$\n"
+    head = f":label: eq-{label}\n" if label else ""
+    return f"```{{math}}\n{head}{tex}\n```\n"
+
+
+def derivation_markdown(d, book: bool = True) -> str:
+    """The MyST markdown :func:`derivation` displays."""
+
+    numbered = dict(d.results())
+    out, pending = [], []
+
+    def flush():
+        if pending:
+            out.append(_math_block(r"\begin{array}{l}" + r"\\[6pt]".join(pending)
+                                   + r"\end{array}", None, book))
+            pending.clear()
+
+    for i, (text, eq) in enumerate(d.steps):
+        shown = f"{notation.latex(eq.lhs)} = {notation.latex(eq.rhs)}"
+        if i not in numbered:
+            pending.append(text + rf"\\ \qquad \displaystyle {shown}")
+            continue
+        pending.append(text)
+        flush()
+        label = numbered[i]
+        ref = f", Eq. {{eq}}`eq-{label}`" if book else ""
+        out.append(f"Result `{label}`{ref}:\n")
+        out.append(_math_block(shown, label, book))
+    flush()
+    if d.frame:
+        out.append(f"**Frame and reference point.** {d.frame}\n")
+    if d.assumptions:
+        out.append("**Assumptions.**\n\n" + "\n".join(f"- {a}" for a in d.assumptions) + "\n")
+    if d.validity:
+        out.append(f"**Valid when.** {d.validity}\n")
+    return "\n".join(out)
 
 
 class _Text(str):
@@ -108,24 +146,26 @@ def claims_table(ids, caption: str, name: str):
 
 def derivations_table(caption: str, name: str):
     """The Derivations page's table: each derived result
-    (:data:`flexwing.registry.derivations.RESULTS`)
-    with its equation number, the paper's printed form and the verdict of its claim."""
+    (:data:`flexwing.registry.derivations.RESULTS`) with its one equation number and its label,
+    the paper's printed forms and the verdict of each claim that compares them."""
 
     results = derivations.RESULTS
-    score = claims.evaluate([claims.get(r.claim) for r in results if r.claim])
+    ids = [c for r in results for c in r.claims]
+    score = claims.evaluate([claims.get(i) for i in dict.fromkeys(ids)])
     verdicts = {c["id"]: c for _, c in score.iterrows()}
     rows = []
     for r in results:
-        printed, c = r.printed_latex(), verdicts.get(r.claim)
         forms = rf"flexwing: $\small {r.derived_latex()}$"
-        if c is None:
-            verdict = "flexwing's own result (the paper has none)"
-        else:
-            paper = rf"$\small {printed}$" if printed else f"“{c['quote']}”"
-            forms += f"<br>paper: {paper}"
-            verdict = f"{claims.format_verdict(c)} (`{r.claim}`)"
-        rows.append({"Eq.": f"{{eq}}`eq-{r.label}`", "result and verdict":
-                     f"{r.what}:<br>**{verdict}**", "derived and printed forms": forms})
+        found = []
+        for printed, claim in r.comparisons:
+            c = verdicts[claim]
+            tex = r.printed_latex(printed)
+            forms += "<br>paper: " + (rf"$\small {tex}$" if tex else f"“{c['quote']}”")
+            found.append(f"**{claims.format_verdict(c)}** (`{claim}`)")
+        verdict = "<br>".join(found) if found else "flexwing's own result (the paper has none)"
+        rows.append({"Eq.": f"{{eq}}`eq-{r.label}`", "label": f"`{r.label}`",
+                     "result and verdict": f"{r.what}:<br>{verdict}",
+                     "derived and printed forms": forms})
     return tables.md_table(pd.DataFrame(rows), caption + " " + tables.provenance(
         derivations_table), name)
 

@@ -292,6 +292,31 @@ def buckling_table() -> pd.DataFrame:
     return df
 
 
+def threshold_table(Omega: float | None = None) -> pd.DataFrame:
+    """Each spanwise Table 1 ratio of a flexible base: its buckling number at Omega (default the
+    top of the measured range) against the three divergence thresholds (hinge on the spin axis,
+    free body, free body with heavy rigid ends) and the end-load spring over the paper's."""
+    Omega = PAPER.scaling.Omega_max if Omega is None else Omega
+    rows = []
+    for lam in designs.TABLE1_SPANWISE_RATIOS:
+        if lam >= 1:
+            continue
+        w = designs.FACTORIES["flexible_base"](lam)
+        nb = scaling.evaluate(scaling.buckling_number(), Omega=Omega, ell=w.L_hat)
+        cols = {"hinge on axis N_c": scaling.divergence_threshold("flexible_base", lam),
+                "free body N_c^G": scaling.divergence_threshold_free("flexible_base", lam),
+                "heavy ends N_c^e": scaling.divergence_threshold_end_load(lam)}
+        row = {"L_r/L": lam, "N_b": nb, **cols}
+        for k, v in cols.items():
+            row[f"folds, {k.split(' N_c')[0]}"] = "yes" if nb > v else "no"
+        row["K_e/K (end load)"] = scaling.evaluate(
+            (scaling.derive_end_load_stiffness_base().result / scaling.PRINTED["K"]).subs(
+                {scaling.L_hat: scaling.L_f}).subs(scaling.L_f, (1 - scaling.lam) * scaling.L),
+            **{"lambda": lam})
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
 def time_scales_figure():
     """tau_linear (flat) and tau_angular (linear in I*) against I/(rho L W^4)."""
     tl = scaling.evaluate(scaling.derive_tau_linear().result)
