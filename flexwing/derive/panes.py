@@ -218,9 +218,10 @@ _HAT = {k: notation.Tex(rf"\hat{{\boldsymbol{{{k}}}}}") for k in "xyz"}
 
 @functools.cache
 def hinge_derivation(family: str):
-    """The steps of :func:`derive_hinge_equation` as a :class:`~flexwing.derive.scaling.
-    Derivation`, its three numbered results labelled ``hinge-i-x-<tag>``,
-    ``hinge-m-inertia-<tag>`` and ``hinge-m-centrif-<tag>`` (tag: tips or base)."""
+    """The steps of :func:`derive_hinge_equation` as a
+    :class:`~flexwing.derive.scaling.Derivation`, its three numbered results labelled
+    ``hinge-i-x-<tag>``, ``hinge-m-inertia-<tag>`` and ``hinge-m-centrif-<tag>`` (tag: tips or
+    base)."""
     from flexwing.derive.scaling import Derivation
 
     terms = derive_hinge_equation(family)
