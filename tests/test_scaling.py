@@ -307,3 +307,20 @@ def test_heavy_end_threshold_numerically():
     om2 = 1 / max(w.real)
     I_G = m_r * half**2 / 12
     assert om2 == pytest.approx(EJ / (ell * I_G), rel=1e-5)
+
+
+def test_what_the_scaling_page_says_about_the_fold():
+    """The scaling chapter's sentences: about G a flexible base folds at 50 rad/s only below a
+    ratio far under the smallest built one (0.05), with heavy ends not at all, and every
+    free-body threshold lies above the hinge-on-axis one."""
+    Om = PAPER.scaling.Omega_max
+    free = S.fold_range(lambda x: S.divergence_threshold_free("flexible_base", x), Om)
+    assert free is not None and free[0] <= 0.01 and free[1] < min(designs.TABLE1_SPANWISE_RATIOS)
+    assert S.fold_range(S.divergence_threshold_end_load, Om) is None
+    axis = S.fold_range(lambda x: S.divergence_threshold("flexible_base", x), Om)
+    assert axis[1] > 0.5
+    for lam in (0.05, 0.25, 0.5, 0.75, 0.95):
+        assert S.divergence_threshold_free("flexible_base", lam) > S.divergence_threshold(
+            "flexible_base", lam)
+        assert S.divergence_threshold_free("flexible_tips", lam) > S.divergence_threshold(
+            "flexible_tips", lam)

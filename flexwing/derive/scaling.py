@@ -774,8 +774,9 @@ def derive_divergence_threshold_free(family: str) -> Derivation:
     nb4 = _nb4(ell, om2)
     nb4 = sp.factor(nb4)
     if family == "flexible_base":
-        nb4 = _tidy(nb4, 384 * (n + 1) * (1 - lam) ** 3
-                    / (n**2 * lam**2 + 4 * n * lam**2 - 6 * n * lam + 4 * n + 1))
+        denominator = n**2 * lam**2 + 4 * n * lam**2 - 6 * n * lam + 4 * n + 1
+        nb4 = _tidy(nb4, sp.Mul(384, n + 1, (1 - lam) ** 3, sp.Pow(denominator, -1),
+                                evaluate=False))
     d.result = sp.root(nb4, 4)
     d.step("buckling number at that rate", sp.Symbol("N_c^G") ** 4, nb4)
     return d
@@ -955,24 +956,6 @@ def fold_range(threshold, Omega: float, paper: Paper = PAPER, family: str = "fle
         return float(brentq(excess, min(inside, outside), max(inside, outside), xtol=1e-10))
 
     return edge(folds[0], folds[0] - 0.01), edge(folds[-1], folds[-1] + 0.01)
-
-
-def fold_sentence(name: str, threshold, Omega: float | None = None, paper: Paper = PAPER) -> str:
-    """A sentence for the book: which flexible bases the buckling number at ``Omega`` (default
-    the top of the measured range) takes past ``threshold``, set against the hinge-on-axis
-    threshold's range (both computed by :func:`fold_range`)."""
-    Omega = paper.scaling.Omega_max if Omega is None else Omega
-    axis = fold_range(lambda x: divergence_threshold("flexible_base", x, paper=paper), Omega,
-                      paper)
-    got = fold_range(threshold, Omega, paper)
-    ref = ("" if axis is None else
-           f" (the hinge-on-axis threshold: every base with L_r/L below {axis[1]:.2f})")
-    if got is None:
-        return f"no flexible base reaches the {name} threshold{ref}."
-    lo, hi = got
-    where = (f"only bases with L_r/L below {hi:.3f}" if lo <= 0.01
-             else f"the bases with L_r/L from {lo:.3f} to {hi:.3f}")
-    return f"{where} reach the {name} threshold{ref}."
 
 
 def end_load_stiffness_matches_paper() -> float:

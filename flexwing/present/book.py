@@ -163,8 +163,8 @@ def derivations_table(caption: str, name: str):
             forms += "<br>paper: " + (rf"$\small {tex}$" if tex else f"“{c['quote']}”")
             found.append(f"**{claims.format_verdict(c)}** (`{claim}`)")
         verdict = "<br>".join(found) if found else "flexwing's own result (the paper has none)"
-        rows.append({"Eq.": f"{{eq}}`eq-{r.label}`", "label": f"`{r.label}`",
-                     "result and verdict": f"{r.what}:<br>{verdict}",
+        rows.append({"Eq.": f"{{eq}}`eq-{r.label}`",
+                     "label, result and verdict": f"`{r.label}`<br>{r.what}:<br>{verdict}",
                      "derived and printed forms": forms})
     return tables.md_table(pd.DataFrame(rows), caption + " " + tables.provenance(
         derivations_table), name)

@@ -303,13 +303,13 @@ def threshold_table(Omega: float | None = None) -> pd.DataFrame:
             continue
         w = designs.FACTORIES["flexible_base"](lam)
         nb = scaling.evaluate(scaling.buckling_number(), Omega=Omega, ell=w.L_hat)
-        cols = {"hinge on axis N_c": scaling.divergence_threshold("flexible_base", lam),
-                "free body N_c^G": scaling.divergence_threshold_free("flexible_base", lam),
-                "heavy ends N_c^e": scaling.divergence_threshold_end_load(lam)}
+        cols = {"hinge on axis": scaling.divergence_threshold("flexible_base", lam),
+                "free body": scaling.divergence_threshold_free("flexible_base", lam),
+                "heavy ends": scaling.divergence_threshold_end_load(lam)}
         row = {"L_r/L": lam, "N_b": nb, **cols}
         for k, v in cols.items():
-            row[f"folds, {k.split(' N_c')[0]}"] = "yes" if nb > v else "no"
-        row["K_e/K (end load)"] = scaling.evaluate(
+            row[f"folds, {k}"] = "yes" if nb > v else "no"
+        row["end-load spring over the paper's"] = scaling.evaluate(
             (scaling.derive_end_load_stiffness_base().result / scaling.PRINTED["K"]).subs(
                 {scaling.L_hat: scaling.L_f}).subs(scaling.L_f, (1 - scaling.lam) * scaling.L),
             **{"lambda": lam})
