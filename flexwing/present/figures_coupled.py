@@ -29,7 +29,7 @@ from flexwing.present.figures import (
 
 MODEL_STYLE = {"decoupled": {"ls": "-", "marker": "o", "ms": 2.8},
                "coupled": {"ls": "--", "marker": "s", "ms": 2.8, "mfc": "white"}}
-MODEL_LABEL = {"decoupled": "paper's model (decoupled)", "coupled": "coupled (extension)"}
+MODEL_LABEL = {"decoupled": "decoupled, derived terms", "coupled": "coupled (baseline)"}
 
 
 def _folded_band(ax, df, fam, label):
