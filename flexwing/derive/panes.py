@@ -248,11 +248,13 @@ def hinge_derivation(family: str):
          "$\\boldsymbol{r}_c$: the hinge line on the spin axis"],
         "Exact for the pane's rigid-body motion when $a_x, a_z$ are the acceleration of "
         "$\\boldsymbol{r}_c$. A model that feeds them the whole wing's force over its mass "
-        "(the acceleration of the centre of mass $G$) puts the hinge on the spin axis through "
-        "$G$; $G$ lies $2 S \\sin\\gamma/m$ off the hinge line, and for a steady spin the "
-        "difference is $-(2 S^2/m)\\,\\dot{\\theta}^2 \\sin\\gamma\\cos\\gamma$ (the free-body "
-        "thresholds of the scaling chapter). The aerodynamic moment and the spring are outside "
-        "these terms.")
+        "(the acceleration of the centre of mass $G$), as the articulated model's `derived` "
+        "variant does, puts the hinge on the spin axis through $G$; $G$ lies "
+        "$2 S \\sin\\gamma/m$ off the hinge line, and for a steady spin the difference is "
+        "$-(2 S^2/m)\\,\\dot{\\theta}^2 \\sin\\gamma\\cos\\gamma$, which the model's "
+        "`centre-of-mass` variant adds (the free-body thresholds of the scaling chapter). The "
+        "paper's printed terms, the model's default, are set beside these in the table above. "
+        "The aerodynamic moment and the spring are outside these terms.")
     d.step("a pane point at distance {} from its hinge and chordwise position {}",
            notation.Tex(r"\boldsymbol{r}"), notation.Tex(
                rf"\boldsymbol{{r}}_c + \xi {X} + (y_0 + s\cos\gamma)\,{Y} + s\sin\gamma\,{Z}"),
