@@ -309,7 +309,7 @@ def threshold_table(Omega: float | None = None) -> pd.DataFrame:
         row = {"L_r/L": lam, "N_b": nb, **cols}
         for k, v in cols.items():
             row[f"folds, {k}"] = "yes" if nb > v else "no"
-        row["end-load spring over the paper's"] = scaling.evaluate(
+        row["spring ratio"] = scaling.evaluate(
             (scaling.derive_end_load_stiffness_base().result / scaling.PRINTED["K"]).subs(
                 {scaling.L_hat: scaling.L_f}).subs(scaling.L_f, (1 - scaling.lam) * scaling.L),
             **{"lambda": lam})
