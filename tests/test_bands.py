@@ -92,7 +92,7 @@ def test_trend_verdicts_are_computed_for_every_statement():
     # the outcome follows the share, not a hand-written word
     for _, r in t.iterrows():
         s = r["share with the same verdict"]
-        assert (r["outcome"] == "holds across the band") == (s >= 0.975)
+        assert (r["outcome"] == "holds across the band") == (s >= checks.BAND_HOLDS)
 
 
 @pytest.mark.parametrize("kind", KINDS)

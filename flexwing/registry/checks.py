@@ -751,6 +751,11 @@ def _paper_band_table(kind: str) -> pd.DataFrame:
     return df[keep]
 
 
+#: Share of the posterior weight at which a verdict "holds across the band" (at the band's
+#: two-sided 95 %, 2.5 % of the weight may give the other answer); at most 1 - it: "reversed".
+BAND_HOLDS = 0.975
+
+
 @functools.cache
 def band_trends() -> pd.DataFrame:
     """Each of ``BAND_TRENDS`` under the paper's coefficients (on the band grid; the registry
@@ -783,6 +788,7 @@ def band_trends() -> pd.DataFrame:
                      "holds" if paper_ok else "fails",
                      "low": float(q[0]), "median": float(q[1]), "high": float(q[2]),
                      "share with the same verdict": share,
-                     "outcome": "holds across the band" if share >= 0.975 else
-                     ("reversed across the band" if share <= 0.025 else "uncertain at 95 %")})
+                     "outcome": "holds across the band" if share >= BAND_HOLDS else
+                     ("reversed across the band" if share <= 1 - BAND_HOLDS
+                      else "uncertain at 95 %")})
     return pd.DataFrame(rows)
