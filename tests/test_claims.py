@@ -212,8 +212,8 @@ def test_unknown_claim_id():
 def test_known_discrepancies_are_detected(score):
     """The registry finds the printed slips this book documents (computed, not typed)."""
     df = score.set_index("id")
-    assert df.loc["s_stiff.K_h", "factor"] == pytest.approx(27)
-    assert df.loc["main.transition_formula", "factor"] == pytest.approx(math.pi)
+    assert df.loc["s_stiff.K_h", "factor"] == pytest.approx(1 / 27)  # flexwing / paper
+    assert df.loc["main.transition_formula", "factor"] == pytest.approx(1 / math.pi)
     assert df.loc["s_span.base_M_aero", "verdict"] == "differs"
     assert df.loc["tunnel.piv_window", "flexwing"] == pytest.approx(0.084)
     assert df.loc["flight.tips075.dbeta", "flexwing"] == pytest.approx(4.0)
@@ -296,18 +296,47 @@ def test_every_claim_row_carries_the_referee_columns():
     half and double the threshold."""
     committed = pd.read_csv(claims.SCORECARD, dtype=str, keep_default_na=False)
     assert set(claims.REQUIRED_COLUMNS) <= set(committed.columns)
-    cl = committed[committed["role"] == "claim"]
-    missing = []
-    for _, r in cl.iterrows():
-        for col in claims.REQUIRED_COLUMNS:
-            if col == "measure" and r["verdict"] in ("needs data", claims.UNTESTABLE):
-                continue
-            if not r[col].strip():
-                missing.append((r["id"], col))
-        if r["threshold source"] and not r["threshold source"].startswith(
-                ("paper: ", "flexwing: ")):
-            missing.append((r["id"], "threshold source: " + r["threshold source"]))
-    assert not missing, missing
+    assert not claims.missing_fields(committed), claims.missing_fields(committed)
+
+
+@pytest.mark.parametrize("col", ["kind", "measure", "threshold", "threshold source",
+                                 "verdict at half", "verdict at double"])
+def test_a_claim_row_without_a_required_field_is_caught(col):
+    """The check above can fail: blank one field of one claim row and it names the row."""
+    committed = pd.read_csv(claims.SCORECARD, dtype=str, keep_default_na=False)
+    i = committed.index[(committed["role"] == "claim")
+                        & (committed["verdict"] == "differs")][0]
+    broken = committed.copy()
+    broken.loc[i, col] = ""
+    assert (committed.loc[i, "id"], col) in claims.missing_fields(broken)
+    assert claims.missing_fields(broken.drop(columns=[col])) == [("(table)", f"no column {col!r}")]
+    odd = committed.copy()
+    odd.loc[i, "threshold source"] = "borrowed from the wind tunnel"
+    assert any(w.startswith("threshold source") for _, w in claims.missing_fields(odd))
+
+
+def test_every_row_meets_the_standard_of_its_quantity():
+    """Item 5 of the referee's issue, for every row of the registry: a difference of angles is
+    a signed difference in degrees (never a ratio of angles); a sign or yes/no claim shows no
+    factor and says why it has no threshold to vary; a formula check is derived over printed
+    (every factor flexwing / paper); a bound row names its threshold's source."""
+    bad = []
+    for c in claims.load():
+        if c.role != "claim":
+            continue
+        if c.unit == "deg" and c.comparison != "difference":
+            bad.append((c.id, "an angle compared as a ratio"))
+        sign = c.unit.startswith("sign") or "(1) or not (0)" in c.unit or \
+            "both parts hold" in c.unit or c.unit == "regime code"
+        if sign and c.comparison != "none":
+            bad.append((c.id, "a sign or yes/no claim with a factor"))
+        if c.unit.startswith("sign") and not (c.threshold_source and c.measure):
+            bad.append((c.id, "a sign without its continuous measure or threshold source"))
+        if c.unit.startswith("printed /"):
+            bad.append((c.id, "printed / derived: the factor would be paper / flexwing"))
+        if c.form in ("upper", "lower") and not c.threshold_source and c.tol is None:
+            bad.append((c.id, "a bound without threshold_source"))
+    assert not bad, bad
 
 
 def test_measurement_rows_record_the_papers_own_model():

@@ -26,14 +26,14 @@ FIXTURE = {
     "scaling.tips_ratio": (1.5, "reproduced", "1.5", "1"),
     "scaling.buckling": (2.9, "reproduced", "< 4.73", "1"),
     "table1.I_star": (0.42, "differs", "3.60", "1"),
-    "design.Cy_formula": (23.8, "differs", "1", "printed / derived"),
+    "design.Cy_formula": (1 / 23.8, "differs", "1", "derived / printed"),
     "table1.Cy": (0.006, "differs", "0.02", "1"),
     "chord.beta_equal": (1.2, "reproduced", "0-2", "deg"),
     "chord.beta_value": (48.0, "differs", "43", "deg"),
     "chord.monotonic_edges": (-0.99, "reproduced", "< -0.9", "1"),
     "s_chord.transition": (3.87, "reproduced", "4.0", "1"),
     "main.transition": (12.2, "differs", "4.0", "1"),
-    "s_stiff.K_h": (27.0, "differs", "1", "printed / derived"),
+    "s_stiff.K_h": (1 / 27.0, "differs", "1", "derived / printed"),
     "design.h_f": (0.1, "input", "0.1", "mm"),
     "coupled.no_outperform": (0.9999, "reproduced", "< 1", "max range / control range"),
     "tunnel.flutter_faster": (2.0, "reproduced", "> 1", "1"),
@@ -145,7 +145,7 @@ def test_the_full_table_has_a_badge_a_link_and_the_id_not_leading():
         assert "{numref}" in cells[4] or "{doc}" in cells[4]
     # formula checks say in words what is compared
     row = next(line for line in lines if "design.Cy_formula" in line)
-    assert "printed expression over flexwing's derivation" in row
+    assert "flexwing's derivation over the printed expression" in row
     assert "differs ×" in row
 
 
@@ -189,7 +189,11 @@ def test_counts_by_kind_count_only_claims_each_row_once():
     assert counts.loc["extension"].sum() == ((df["origin"] == "extension")
                                              & (df["role"] == "claim")).sum()
     sentence = findings.verdicts_sentence(counts)
-    assert f"Of {(df['role'] == 'claim').sum()} claims" in sentence
+    cl = df[df["role"] == "claim"]
+    n_paper = int((cl["origin"] == "paper").sum())
+    assert f"Of the paper's {n_paper} claims" in sentence  # never the total with flexwing's
+    assert f"{int((cl['origin'] != 'paper').sum())} claims about" in sentence
+    assert f"Of {len(cl)} claims" not in sentence
     df["kind"] = "measurement"  # with the registry's kinds, its own counts are used
     df["root"], df["paper's model"] = "", "not stated"
     assert list(findings.verdict_counts(df).index) == ["measurement"]

@@ -37,7 +37,7 @@ SMALL_OK = {
     ("notes.md", "1"): "the control's quoted 1 m range",
     ("rigid.md", "1"): "the control's quoted 1 m range",
     ("scaling.md", "1"): "a pressure coefficient of 1; a moment ratio of 1",
-    ("scorecard.md", "1"): "a printed/derived ratio of 1: the two expressions agree",
+    ("scorecard.md", "1"): "a derived/printed ratio of 1: the two expressions agree",
     ("tunnel.md", "1"): "the tunnel's V = 1 m/s",
     ("tunnel.md", "2"): "the tunnel's V = 2 m/s",
 }

@@ -265,3 +265,23 @@ def horizontal_deflection(df: pd.DataFrame, t_from: float = 0.0) -> pd.DataFrame
         gi = ga[i] + f * (ga[i + 1] - ga[i])
         rows.append({"t": ti, "lab_deflection": math.degrees(gi * math.cos(target))})
     return pd.DataFrame(rows, columns=["t", "lab_deflection"])
+
+
+def horizontal_accelerations(df: pd.DataFrame, g: float, from_fraction: float = 0.5) -> np.ndarray:
+    """The vertical acceleration a_z / g (upward positive: the fall decelerating) at the
+    instants the wing is horizontal (theta = k pi, interpolated between samples), over the part
+    of the flight after ``from_fraction`` of its duration (steady tumbling, for a long fall).
+    ValueError when that part holds fewer than 4 such instants."""
+    t, th, az = df["t"].to_numpy(), df["theta"].to_numpy(), df["az"].to_numpy()
+    k = np.floor(th / math.pi + 1e-12)
+    out = []
+    for i in np.nonzero(np.diff(k) != 0)[0]:
+        if t[i] < from_fraction * t[-1]:
+            continue
+        target = max(k[i], k[i + 1]) * math.pi
+        f = (target - th[i]) / (th[i + 1] - th[i])
+        out.append((az[i] + f * (az[i + 1] - az[i])) / g)
+    if len(out) < 4:
+        raise ValueError(f"the flight has {len(out)} horizontal instants after {from_fraction:g} "
+                         "of its duration; steady tumbling needs at least 4")
+    return np.asarray(out)

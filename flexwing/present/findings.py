@@ -19,7 +19,7 @@ import pandas as pd
 
 from flexwing.base.formatting import fmt
 from flexwing.present import figures
-from flexwing.registry.claims import scorecard_counts
+from flexwing.registry.claims import PAPER_KINDS, scorecard_counts
 
 
 @dataclass(frozen=True)
@@ -188,7 +188,7 @@ def moment_of_inertia(r: Rows) -> Finding:
 
 
 def cauchy(r: Rows) -> Finding:
-    f = r.value("design.Cy_formula")
+    f = 1 / r.value("design.Cy_formula")  # the row records derived / printed
     cy = r.value("table1.Cy")
     form = ("agrees with the derivation" if r.holds("design.Cy_formula") else
             "lacks the width W, so it carries units of 1/m")
@@ -224,7 +224,7 @@ def transition(r: Rows) -> Finding:
 
 
 def stiffness_form(r: Rows) -> Finding:
-    k = r.value("s_stiff.K_h")
+    k = 1 / r.value("s_stiff.K_h")  # the row records derived / printed
     return Finding(
         f"The hinge stiffness $K = 4EJ/\\hat L$ is derived as printed, but its second printed "
         f"form, $EWh^3/3\\hat L$, is {k:.0f} times too stiff, using the three-sheet h for the "
@@ -394,6 +394,8 @@ GROUP_WORDS = {
     "peer": "published peer results",
 }
 #: The verdicts a claim can have, in the order the counts and the figure show them.
+#: The kinds that are the paper's own claims (the others are flexwing's and the peers').
+PAPER_GROUPS = PAPER_KINDS
 COUNTED = ("reproduced", "differs", "ambiguous reading", "not testable with this model",
            "outside the model's validity", "needs data", "error")
 #: Each verdict in a sentence, after its count.
@@ -440,19 +442,29 @@ def verdict_counts(score: pd.DataFrame) -> pd.DataFrame:
     return table.loc[:, [v for v in COUNTED if table[v].sum() > 0 or v in COUNTED[:2]]]
 
 
+def _said(tot: pd.Series) -> str:
+    said = [f"{int(tot[v])} {VERDICT_PHRASES[v]}" for v in tot.index if tot[v]]
+    return ", ".join(said[:-1]) + (" and " if len(said) > 1 else "") + said[-1] if said else ""
+
+
 def verdicts_sentence(counts: pd.DataFrame) -> str:
-    """The counts in one sentence: the total by verdict, then each kind's reproduced out of
-    its claims."""
-    tot = counts.sum()
-    n = int(tot.sum())
-    said = [f"{int(tot[v])} {VERDICT_PHRASES[v]}" for v in counts.columns if tot[v]]
-    head = f"Of {n} claims flexwing tests, " + ", ".join(said[:-1]) + \
-        (" and " if len(said) > 1 else "") + said[-1]
+    """The counts in two sentences: the paper's own claims (kinds erratum, model, measurement)
+    by verdict and by kind, then, apart, flexwing's extensions and the peer results (claims
+    about flexwing's models and published peer models, not the paper's)."""
+    paper = counts.loc[[g for g in counts.index if g in PAPER_GROUPS]]
+    other = counts.loc[[g for g in counts.index if g not in PAPER_GROUPS]]
     parts = [f"{GROUP_WORDS[g]}: {int(row['differs'])} slips confirmed, "
              f"{int(row['reproduced'])} right, of {int(row.sum())}" if g == "erratum" else
              f"{GROUP_WORDS[g]}: {int(row['reproduced'])} of {int(row.sum())} reproduced"
-             for g, row in counts.iterrows()]
-    return head + " (by kind, " + "; ".join(parts) + ")."
+             for g, row in paper.iterrows()]
+    out = (f"Of the paper's {int(paper.values.sum())} claims that flexwing tests (a discrepancy "
+           f"that several rows restate counted once), {_said(paper.sum())} (by kind, "
+           + "; ".join(parts) + ").")
+    if len(other):
+        names = " and ".join(GROUP_WORDS[g] for g in other.index)
+        out += (f" Counted apart, not as the paper's: {int(other.values.sum())} claims about "
+                f"{names}, of which {_said(other.sum())}.")
+    return out
 
 
 #: Verdict colours of the counts figure (colour-blind safe, Okabe-Ito).

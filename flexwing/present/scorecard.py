@@ -138,8 +138,8 @@ def _compared(u: str) -> str:
 
 
 def formula_words(row) -> str | None:
-    """For a formula check ("printed / derived"): what is compared, and at which state."""
-    if row["unit"] != "printed / derived":
+    """For a formula check ("derived / printed"): what is compared, and at which state."""
+    if row["unit"] != "derived / printed":
         return None
     comp = str(row.get("computed by", ""))
     if "panes." in comp:
@@ -148,7 +148,7 @@ def formula_words(row) -> str | None:
               f"rad/s, L_r/L = {st['lambda']:g}")
     else:
         at = " in the paper's symbols"
-    return f"printed expression over flexwing's derivation{at}; 1 when they agree"
+    return f"flexwing's derivation over the printed expression{at}; 1 when they agree"
 
 
 def explained_in() -> dict[str, str]:

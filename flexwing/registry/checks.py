@@ -33,7 +33,8 @@ import pandas as pd
 from scipy.optimize import brentq
 
 from flexwing import studies
-from flexwing.flight import metrics, release, simulate
+from flexwing.base.cache import persistent
+from flexwing.flight import integration, metrics, release, simulate
 from flexwing.models import stiffness
 from flexwing.paper import designs, quoted
 from flexwing.paper.constants import PAPER, Paper
@@ -108,10 +109,52 @@ def window_fraction(low: float | None = None) -> float:
     return float(np.mean(g[inside] > 1 + criteria.OUTPERFORM_MARGIN)) if inside.any() else math.nan
 
 
+#: The designs whose range is flown again at a looser tolerance to measure the noise floor:
+#: the control, and one built design of each family (the articulated and the rigid model).
+NOISE_DESIGNS = (("control", 1.0), ("flexible_tips", 0.75), ("flexible_base", 0.8),
+                 ("thick_middle", 0.5))
+#: The looser tolerance, ten times the integration's: its change of range bounds the error of
+#: a range at the integration's own tolerance from above.
+NOISE_RTOL_FACTOR = 10.0
+
+
+@persistent
+def range_noise_floor() -> float:
+    """The measured numerical noise floor of a range, over the control's range: the largest
+    change of range when ``NOISE_DESIGNS`` are flown from H with the integration's relative
+    tolerance loosened ``NOISE_RTOL_FACTOR`` times. A step of a trend no larger than this is
+    a tie (criteria.MONOTONIC)."""
+    H = release.release_height()
+    ctrl = studies.paper.control_flight().range
+    out = []
+    for fam, r in NOISE_DESIGNS:
+        wing = designs.control() if fam == "control" else designs.Wing(fam, r)
+        a = simulate.fly(wing, H=H).range
+        b = simulate.fly(wing, H=H, rtol=NOISE_RTOL_FACTOR * integration.RTOL).range
+        out.append(abs(a - b) / ctrl)
+    return float(max(out))
+
+
+def noise_floor_bound_text() -> str:
+    """The noise floor as printed: "below 10⁻ᵏ", the next power of ten above it (its own
+    digits are integration noise and would differ between machines)."""
+    k = math.ceil(math.log10(range_noise_floor())) if range_noise_floor() > 0 else -16
+    sup = str(k).translate(str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"))
+    return f"below 10{sup}"
+
+
 def monotonic_in_ratio(family: str) -> float:
-    """criteria.monotonic_sign of range against L_r/L (+1: the range falls as L_r/L falls)."""
+    """criteria.monotonic_sign of range against L_r/L (+1: the range falls as L_r/L falls),
+    steps within the measured noise floor ties."""
     r, g = range_ratios(family)
-    return float(criteria.monotonic_sign(r, g))
+    return float(criteria.monotonic_sign(r, g, floor=range_noise_floor()))
+
+
+def monotonic_counter_step(family: str) -> float:
+    """The largest step of range / control range against the rising trend with L_r/L (0 when
+    every step rises): the continuous measure of ``span.gradual_*``."""
+    r, g = range_ratios(family)
+    return criteria.counter_step(r, g, +1)
 
 
 def most_flexible_range_ratio() -> float:
@@ -213,9 +256,19 @@ def _tumbling(family: str, table: dict | None = None):
 
 
 def chordwise_monotonic(family: str, table: dict | None = None) -> float:
-    """criteria.monotonic_sign of range against I* over the tumbling wings of ``family``."""
+    """criteria.monotonic_sign of range against I* over the tumbling wings of ``family``,
+    steps within the measured noise floor ties."""
     df = _tumbling(family, table)
-    return float(criteria.monotonic_sign(df["I_star"], df["range"]))
+    floor = range_noise_floor() * studies.paper.control_flight().range
+    return float(criteria.monotonic_sign(df["I_star"], df["range"], floor=floor))
+
+
+def chordwise_counter_step(family: str) -> float:
+    """The largest rise of range / control range with I* between neighbouring tumbling wings
+    of ``family`` (0 when every step falls): the continuous measure of ``chord.monotonic_*``."""
+    df = _tumbling(family)
+    return criteria.counter_step(df["I_star"], df["range"] / studies.paper.control_flight().range,
+                                 -1)
 
 
 def chordwise_slope_ratio(family: str, column: str = "range", split: float | None = None,
@@ -272,12 +325,13 @@ def chordwise_transient_vs_control(family: str, which: str, table: dict | None =
 
 
 def _map_best() -> dict:
-    """The design map's best wing (:func:`flexwing.studies.paper.best_design`) and the map's
-    smallest moment of inertia."""
-    best = studies.paper.best_design()
+    """The design map's best wing and its smallest moment of inertia, over the designs of the
+    built range (criteria.built on both L_r/L and W_r/W)."""
     df = studies.paper.design_map()
+    df = df[(df["status"] == "ok") & criteria.built(df["L_r/L"]) & criteria.built(df["W_r/W"])]
+    best = df.loc[df["range"].idxmax()]
     return {"L_r/L": float(best["L_r/L"]), "I_star": float(best["I_star"]),
-            "I_star_min": float(df[df["status"] == "ok"]["I_star"].min())}
+            "I_star_min": float(df["I_star"].min())}
 
 
 def best_has_flexible_tips() -> float:
@@ -467,7 +521,16 @@ def stiffening_trend() -> float:
     the stiffness factor, for the L_r/L = 0.5 tip wing (-1: it approaches the rigid wing as K
     grows; the paper: "As the wing stiffness increases ... the wing approaches a rigid wing")."""
     df = studies.paper.stiffness_convergence("flexible_tips", 0.5)
-    return float(criteria.monotonic_sign(df["K factor"], df["max distance to rigid (m)"]))
+    floor = range_noise_floor() * studies.paper.control_flight().range
+    return float(criteria.monotonic_sign(df["K factor"], df["max distance to rigid (m)"],
+                                         floor=floor))
+
+
+def stiffening_counter_step() -> float:
+    """The largest rise (m) of the distance to the rigid flight as K grows (0 when every step
+    falls): the continuous measure of ``table1.stiff_limit``."""
+    df = studies.paper.stiffness_convergence("flexible_tips", 0.5)
+    return criteria.counter_step(df["K factor"], df["max distance to rigid (m)"], -1)
 
 
 # ------------------------------------------------------------------ detectors and their weight
@@ -580,22 +643,8 @@ def horizontal_accelerations_over_g():
     """The vertical acceleration a_z / g (upward positive: the fall decelerating) of the
     control wing at the instants it is horizontal (theta = k pi), over the second half of a long
     fall (steady tumbling): the 'a' of the supplement's scaling, whose inertial load
-    rho_s (a + g) acts when the wing is horizontal."""
-    df = _control_long_fall()
-    t, th, az = df["t"].to_numpy(), df["theta"].to_numpy(), df["az"].to_numpy()
-    k = np.floor(th / math.pi + 1e-12)
-    idx = np.nonzero(np.diff(k) != 0)[0]
-    out = []
-    for i in idx:
-        if t[i] < 0.5 * t[-1]:
-            continue
-        target = max(k[i], k[i + 1]) * math.pi
-        f = (target - th[i]) / (th[i + 1] - th[i])
-        out.append((az[i] + f * (az[i + 1] - az[i])) / PAPER.materials.g)
-    if len(out) < 4:
-        raise ValueError(f"the control's long fall has {len(out)} horizontal instants in its "
-                         "second half; steady tumbling needs more")
-    return np.asarray(out)
+    rho_s (a + g) acts when the wing is horizontal (``metrics.horizontal_accelerations``)."""
+    return metrics.horizontal_accelerations(_control_long_fall(), PAPER.materials.g)
 
 
 def horizontal_deceleration_over_g() -> float:

@@ -741,11 +741,11 @@ def paper_numbers(path: str | None = None) -> pd.DataFrame:
 def number_coverage() -> dict:
     """{"stated": M, "registered": N, "coefficients": K}: of the M numbers the paper states,
     N have a registry row; K of those N are coefficients of a printed formula (held by a
-    "printed / derived" row that checks the whole formula)."""
+    "derived / printed" row that checks the whole formula)."""
     nums = paper_numbers()
     rows = {k: c for c in load() for k in (c.id, *c.aliases)}
     held = [rows[cid] for cid in nums["claim"] if cid and cid in rows]
-    coeff = sum(1 for c in held if c.unit.startswith("printed / derived"))
+    coeff = sum(1 for c in held if c.unit.startswith("derived / printed"))
     return {"stated": len(nums), "registered": len(held), "coefficients": coeff}
 
 
@@ -881,6 +881,28 @@ SCORECARD_COLUMNS = ("id", "role", "kind", "root", "paper", "unit", "flexwing", 
                      "verdict 95%")
 REQUIRED_COLUMNS = ("kind", "measure", "threshold", "threshold source", "verdict at half",
                     "verdict at double")
+
+
+def missing_fields(df: pd.DataFrame) -> list[tuple[str, str]]:
+    """(id, what) for each claim row of a scorecard table (the committed CSV read as text, or
+    :func:`scorecard_table`) that lacks a field of ``REQUIRED_COLUMNS`` (the measure may be
+    empty only when the row needs data or is untestable), or whose threshold source neither
+    quotes the paper ("paper: ...") nor gives flexwing's reason ("flexwing: ...")."""
+    absent = [col for col in REQUIRED_COLUMNS if col not in df]
+    if absent:
+        return [("(table)", f"no column {col!r}") for col in absent]
+    out = []
+    for _, r in df[df["role"] == "claim"].iterrows():
+        for col in REQUIRED_COLUMNS:
+            if col == "measure" and r["verdict"] in ("needs data", UNTESTABLE):
+                continue
+            v = r[col]
+            if v is None or (isinstance(v, float) and not math.isfinite(v)) or not str(v).strip():
+                out.append((r["id"], col))
+        src = str(r["threshold source"] or "")
+        if src.strip() and not src.startswith(("paper: ", "flexwing: ")):
+            out.append((r["id"], "threshold source: " + src))
+    return out
 
 
 def _quantum(c: Claim) -> float:

@@ -523,6 +523,8 @@ def _predict_one(u) -> dict:
         early = ctrl.df[ctrl.df["z"] >= -H]  # the flight from H is the fall's prefix
         out.update(beta=tc["beta"], V=tc["V"], Omega=tc["Omega"], St=tc["St"], H=H,
                    peak_g=float(early["acceleration"].max() / paper.materials.g),
+                   horizontal_g=float(np.mean(metrics.horizontal_accelerations(
+                       ctrl.df, paper.materials.g))),
                    range=_range_at(ctrl.df, H), range_loo=_range_at(ctrl.df, H_loo_c),
                    tips_beta=tt["beta"], tips_range=_range_at(tips.df, H),
                    tips_range_loo=_range_at(tips.df, H_loo_t))
@@ -552,7 +554,7 @@ def predictive() -> pd.DataFrame:
 #: :func:`predictive_95` with its id. The other measurement rows need a sweep of designs per
 #: draw (the chordwise and spanwise trends) or have no number to compare (needs data).
 MEASUREMENT_ROWS = {
-    "model.acceleration": "peak_g", "s_span.a_approx_g": "peak_g",
+    "model.acceleration": "peak_g", "s_span.a_approx_g": "horizontal_g",
     "flight.beta": "beta", "flight.V": "V", "flight.Omega": "Omega",
     "flight.control.beta": "beta", "s_chord.St": "St",
     "flight.control.range": "range", "flight.loo.control": "range_loo",
@@ -560,7 +562,7 @@ MEASUREMENT_ROWS = {
     "flight.loo.tips075": "tips_range_loo",
 }
 #: The measurement error added to each predictive quantity (as in ``DATA``; the others, ranges
-#: and the peak acceleration: the registry's ±10 % for '≈' read as a 95 % band, 5 % of the
+#: and the accelerations: the registry's ±10 % for '≈' read as a 95 % band, 5 % of the
 #: value).
 ROW_SIGMA = {"beta": 1.0, "V": 0.05, "Omega": 0.5, "St": 0.0075, "tips_beta": 1.0}
 RANGE_REL_SIGMA = 0.05
