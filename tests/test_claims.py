@@ -317,7 +317,8 @@ def test_a_claim_row_without_a_required_field_is_caught(col):
 
 def test_every_row_meets_the_standard_of_its_quantity():
     """Item 5 of the referee's issue, for every row of the registry: a difference of angles is
-    a signed difference in degrees (never a ratio of angles); a sign or yes/no claim shows no
+    a signed difference in degrees (never a ratio of angles), a gain in percent a difference
+    in percentage points; a sign or yes/no claim shows no
     factor and says why it has no threshold to vary; a formula check is derived over printed
     (every factor flexwing / paper); a bound row names its threshold's source."""
     bad = []
@@ -326,6 +327,8 @@ def test_every_row_meets_the_standard_of_its_quantity():
             continue
         if c.unit == "deg" and c.comparison != "difference":
             bad.append((c.id, "an angle compared as a ratio"))
+        if c.unit == "%" and c.form == "value" and c.comparison != "difference":
+            bad.append((c.id, "a percentage gain compared as a ratio of percentages"))
         sign = c.unit.startswith("sign") or "(1) or not (0)" in c.unit or \
             "both parts hold" in c.unit or c.unit == "regime code"
         if sign and c.comparison != "none":

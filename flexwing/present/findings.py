@@ -393,9 +393,9 @@ GROUP_WORDS = {
     "extension": "flexwing's extensions",
     "peer": "published peer results",
 }
-#: The verdicts a claim can have, in the order the counts and the figure show them.
 #: The kinds that are the paper's own claims (the others are flexwing's and the peers').
 PAPER_GROUPS = PAPER_KINDS
+#: The verdicts a claim can have, in the order the counts and the figure show them.
 COUNTED = ("reproduced", "differs", "ambiguous reading", "not testable with this model",
            "outside the model's validity", "needs data", "error")
 #: Each verdict in a sentence, after its count.

@@ -288,9 +288,15 @@ def table_markdown(score: pd.DataFrame, roles=("claim",), see: bool = True,
     return "\n".join(lines)
 
 
+#: Column heads of the summary tables, short enough for the text column.
+SHORT_HEADS = {"section of the paper": "section", "ambiguous reading": "ambiguous",
+               "not testable with this model": "not testable",
+               "outside the model's validity": "outside validity"}
+
+
 def summary_markdown(score: pd.DataFrame) -> str:
     s = summary(score)
-    cols = list(s.columns)
+    cols = [SHORT_HEADS.get(c, c) for c in s.columns]
     lines = ["| " + " | ".join(cols) + " |", "|---|" + "---:|" * (len(cols) - 1)]
     for _, r in s.iterrows():
         lines.append("| " + " | ".join(str(int(v)) if isinstance(v, (int, float)) else str(v)
@@ -324,15 +330,17 @@ def kind_summary_markdown(score: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def roots_markdown(score: pd.DataFrame) -> str:
+def roots_markdown(score: pd.DataFrame, ids: bool = True) -> str:
     """The root discrepancies as a MyST table body: each with its lead row's verdict and the
-    rows that restate it (counted once)."""
+    rows that restate it (counted once); with ``ids`` False, only how many rows (the front
+    page's narrow table)."""
 
-    lines = ["| root discrepancy | kind | verdict | rows that restate it |", "|---|---|---|---|"]
+    last = "rows that restate it" if ids else "rows, counted once"
+    lines = [f"| root discrepancy | kind | verdict | {last} |", "|---|---|---|---|"]
     for r in counts_by_root(normalise(score)):
-        ids = ", ".join(f"`{i}`" for i in r["rows"])
+        rows = ", ".join(f"`{i}`" for i in r["rows"]) if ids else str(len(r["rows"]))
         lines.append(f"| {_cell(r['title'])} (*{r['id']}*) | {r['kind']} | "
-                     f"{r['verdict']} | {ids} |")
+                     f"{r['verdict']} | {rows} |")
     return "\n".join(lines)
 
 

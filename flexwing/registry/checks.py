@@ -582,18 +582,20 @@ def detector_values():
     for the test), and the count of tumbling wings. The registry judges them
     (``claims.detector_sensitivity``)."""
     det = studies.detectors
-    settings = [("flexwing: band 2°, 1 half-turn, last entry; " + det.DEFAULT_TUMBLING, {})]
-    settings += [(f"band {b:g}°", {"band": b}) for b in det.BANDS if b != det.DEFAULT["band"]]
-    settings += [(f"window {w} half-turns", {"window": w}) for w in det.WINDOWS
-                 if w != det.DEFAULT["window"]]
-    settings += [(f"{e} entry into the band", {"entry": e}) for e in det.ENTRIES
+    settings = [("flexwing: band 2°, 1 half-turn, last entry; " + det.DEFAULT_TUMBLING,
+                 "flexwing's", {})]
+    settings += [(f"band {b:g}°", f"band {b:g}°", {"band": b}) for b in det.BANDS
+                 if b != det.DEFAULT["band"]]
+    settings += [(f"window {w} half-turns", f"{w} half-turns", {"window": w})
+                 for w in det.WINDOWS if w != det.DEFAULT["window"]]
+    settings += [(f"{e} entry into the band", f"{e} entry", {"entry": e}) for e in det.ENTRIES
                  if e != det.DEFAULT["entry"]]
-    settings += [(f"tumbling test: {k}", {"test": k}) for k in det.TUMBLING_TESTS
+    settings += [(f"tumbling test: {k}", "test: " + k, {"test": k}) for k in det.TUMBLING_TESTS
                  if k != det.DEFAULT_TUMBLING]
     rows = []
-    for name, kw in settings:
+    for name, short, kw in settings:
         table = detector_table(**kw)
-        row = {"setting": name,
+        row = {"setting": name, "short": short,
                "tumbling wings": sum(len(_tumbling(f, table)) for f in table)}
         for cid, f in DETECTED_ROWS.items():
             try:
