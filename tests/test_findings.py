@@ -227,3 +227,19 @@ def test_the_front_page_title_says_what_the_verdicts_say():
     assert v["span.significant_decrease"] == "reproduced"
     assert v["span.no_outperform_tips"] == "reproduced"
     assert v["flight.tips075.range"] != "reproduced"
+
+
+def test_the_front_page_counts_fold_the_roots_and_keep_the_paper_apart():
+    """The front page's figure and sentence count the registry's claims as the counts table
+    does (a root discrepancy once; inputs and settings, which have no kind, do not switch the
+    counts to one row each), and the paper's claims apart from flexwing's and the peers'."""
+    score = claims.evaluate()
+    counts = findings.verdict_counts(score)
+    c = claims.scorecard_counts(score)
+    paper = [k for k in counts.index if k in claims.PAPER_KINDS]
+    assert int(counts.loc[paper].values.sum()) == c["claims"]
+    assert c["restatements"] > 0
+    sentence = findings.verdicts_sentence(counts)
+    assert f"Of the paper's {c['claims']} claims" in sentence
+    others = c["extension"]["claims"] + c["peer"]["claims"]
+    assert f"{others} claims about" in sentence

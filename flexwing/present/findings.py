@@ -425,7 +425,9 @@ def verdict_counts(score: pd.DataFrame) -> pd.DataFrame:
     verdict (columns, the verdicts of :data:`COUNTED` that occur). With the registry's kinds
     the counts are :func:`flexwing.registry.claims.counts_by_kind` (a root discrepancy counted
     once); inputs, settings, definitions and calibrated numbers are not claims."""
-    if "kind" in score and set(score["kind"]) <= set(GROUP_WORDS):
+    claim_kinds = set(score.loc[score["role"] == "claim", "kind"]) if "kind" in score and \
+        "role" in score else set()
+    if claim_kinds and claim_kinds <= set(GROUP_WORDS):  # inputs and settings have no kind
         from flexwing.registry import claims
 
         by = claims.counts_by_kind(score)

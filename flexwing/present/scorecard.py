@@ -295,12 +295,21 @@ SHORT_HEADS = {"section of the paper": "section", "ambiguous reading": "ambiguou
 
 
 def summary_markdown(score: pd.DataFrame) -> str:
+    """:func:`summary` as a MyST table body narrow enough for the text column: the claim
+    verdicts one column each, the other roles together in one column, "input / setting /
+    definition / calibrated"."""
     s = summary(score)
-    cols = [SHORT_HEADS.get(c, c) for c in s.columns]
+    roles = [r for r in OTHER_ROLES if r in s.columns]
+    verdicts = [c for c in s.columns if c not in roles]
+    cols = [SHORT_HEADS.get(c, c) for c in verdicts]
+    if roles:
+        cols.append("other rows: " + " / ".join(roles))
     lines = ["| " + " | ".join(cols) + " |", "|---|" + "---:|" * (len(cols) - 1)]
     for _, r in s.iterrows():
-        lines.append("| " + " | ".join(str(int(v)) if isinstance(v, (int, float)) else str(v)
-                                       for v in r) + " |")
+        cells = [str(int(r[c])) if isinstance(r[c], (int, float)) else str(r[c]) for c in verdicts]
+        if roles:
+            cells.append(" / ".join(str(int(r[c])) for c in roles))
+        lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
