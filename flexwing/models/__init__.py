@@ -60,7 +60,7 @@ FLIGHT: dict[str, FlightModel] = {
                                       "induced_drag_cut")),
     "coupled": FlightModel(coupled, hinged=True,
                            takes=("n_quad", "stiffness_factor", "induced_drag_cut"),
-                           fixed={"hinge_terms": ("derived", "the coupled model derives its own "
+                           fixed={"hinge_terms": (None, "the coupled model derives its own "
                                                   "hinge terms"),
                                   "I": (None, "the coupled model takes its inertia from the "
                                         "panes' mass layout")}),

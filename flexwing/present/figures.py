@@ -292,6 +292,31 @@ def buckling_table() -> pd.DataFrame:
     return df
 
 
+def threshold_table(Omega: float | None = None) -> pd.DataFrame:
+    """Each spanwise Table 1 ratio of a flexible base: its buckling number at Omega (default the
+    top of the measured range) against the three divergence thresholds (hinge on the spin axis,
+    free body, free body with heavy rigid ends) and the end-load spring over the paper's."""
+    Omega = PAPER.scaling.Omega_max if Omega is None else Omega
+    rows = []
+    for lam in designs.TABLE1_SPANWISE_RATIOS:
+        if lam >= 1:
+            continue
+        w = designs.FACTORIES["flexible_base"](lam)
+        nb = scaling.evaluate(scaling.buckling_number(), Omega=Omega, ell=w.L_hat)
+        cols = {"hinge on axis": scaling.divergence_threshold("flexible_base", lam),
+                "free body": scaling.divergence_threshold_free("flexible_base", lam),
+                "heavy ends": scaling.divergence_threshold_end_load(lam)}
+        row = {"L_r/L": lam, "N_b": nb, **cols}
+        for k, v in cols.items():
+            row[f"folds, {k}"] = "yes" if nb > v else "no"
+        row["spring ratio"] = scaling.evaluate(
+            (scaling.derive_end_load_stiffness_base().result / scaling.PRINTED["K"]).subs(
+                {scaling.L_hat: scaling.L_f}).subs(scaling.L_f, (1 - scaling.lam) * scaling.L),
+            **{"lambda": lam})
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
 def time_scales_figure():
     """tau_linear (flat) and tau_angular (linear in I*) against I/(rho L W^4)."""
     tl = scaling.evaluate(scaling.derive_tau_linear().result)
@@ -816,23 +841,34 @@ def spanwise_trajectories(flights, control_flight):
     return trajectories(flights, control_flight)
 
 
-def spanwise_performance(sweeps_by_family, printed_by_family=None):
+#: How :func:`spanwise_performance` names its models, in the order it draws them.
+PERFORMANCE_LABELS = ("the paper's model (printed hinge terms)",
+                      "flexwing's variant: derived hinge terms, hinge on the spin axis",
+                      "coupled multibody model (flexwing's consistent baseline)")
+_VARIANT_MARKERS = ("+", "x", "^")
+
+
+def spanwise_performance(sweeps_by_family, *variants, labels=PERFORMANCE_LABELS):
     """The paper's Fig. 3(d) rebuilt: range and descent angle against L_r/L, with the values
     the text quotes (control, L_r/L = 0.75; the widest wings' L_r/L is not stated). The angle
     is the flight average from H (column ``beta_flight``), as the caption says, not the terminal
-    value of a long fall (column ``beta``)."""
+    value of a long fall (column ``beta``). The first model (the paper's) is drawn as lines,
+    each of ``variants`` beside it as markers; ``labels`` names them in that order. Flights
+    that end behind the release point (range < 0) are drawn below the axis of the first."""
     fig, (a1, a2) = figure(4.6, ncols=2)
     for fam, df in sweeps_by_family.items():
         ok = df[df["status"] == "ok"]
-        a1.plot(ok["ratio"], ok["range"], "o-", ms=3, color=COLORS[fam],
-                label=f"{FAMILY_WORDS[fam]}, model: derived hinge terms")
-        a2.plot(ok["ratio"], ok["beta_flight"], "o-", ms=3, color=COLORS[fam])
-        if printed_by_family is not None:
-            pdf = printed_by_family[fam]
-            pok = pdf[(pdf["status"] == "ok") & (pdf["range"] > 0)]
-            a1.plot(pok["ratio"], pok["range"], "+", ms=6, color=COLORS[fam],
-                    label=f"{FAMILY_WORDS[fam]}, model: printed hinge terms")
-            a2.plot(pok["ratio"], pok["beta_flight"], "+", ms=6, color=COLORS[fam])
+        a1.plot(ok["ratio"], ok["range"], "o-", ms=3, lw=1.0, color=COLORS[fam],
+                label=f"{FAMILY_WORDS[fam]}, {labels[0]}")
+        a2.plot(ok["ratio"], ok["beta_flight"], "o-", ms=3, lw=1.0, color=COLORS[fam])
+        for k, var in enumerate(variants):
+            pdf = var[fam]
+            pok = pdf[pdf["status"] == "ok"]
+            mk = _VARIANT_MARKERS[k % len(_VARIANT_MARKERS)]
+            a1.plot(pok["ratio"], pok["range"], mk, ms=5, color=COLORS[fam], alpha=0.8,
+                    mfc="none", label=f"{FAMILY_WORDS[fam]}, {labels[k + 1]}")
+            a2.plot(pok["ratio"], pok["beta_flight"], mk, ms=5, color=COLORS[fam], alpha=0.8,
+                    mfc="none")
     q = quoted.value
     a1.plot([1.0], [q("flight.control.range")], **QUOTED_STYLE,
             label="quoted: control; tips at $L_r/L$ = 0.75")

@@ -116,23 +116,38 @@ def tip_gain(r: Rows) -> Finding:
            if r.holds("span.no_outperform_tips") else "unlike the paper's own model")
     return Finding(
         f"The measured 15 % range gain of tips at $L_r/L$ = 0.75 {verb} "
-        f"({verdict_words(v)}): the model flies that wing {x075:.2f} m, {_pct(gain)} % against "
-        f"the control, and its best tip-flexible wing reaches {_sig4(best)} times the control's "
-        f"range, {own} ({verdict_words(r.verdict('span.no_outperform_tips'))}).",
+        f"({verdict_words(v)}): the paper's model flies that wing {x075:.2f} m, {_pct(gain)} % "
+        f"against the control, and its best tip-flexible wing reaches {_sig4(best)} times the "
+        f"control's range, {own} ({verdict_words(r.verdict('span.no_outperform_tips'))}).",
         "fig-spanwise-performance", "Spanwise flexibility, flight performance", chapter='spanwise')
 
 
 def flexible_base(r: Rows) -> Finding:
     best_all = r.value("span.no_outperform")
     best_tips = r.value("span.no_outperform_tips")
+    best_cpl = r.value("coupled.no_outperform")
     who = ("a base-flexible wing" if best_all > best_tips else "a tip-flexible wing")
     return Finding(
         f"Over both spanwise families the paper's 'no wing outperforms the control' "
+        f"{'holds' if r.holds('coupled.no_outperform') else 'fails'} in the coupled multibody "
+        f"model, flexwing's mechanics-consistent baseline (best wing {_sig4(best_cpl)} times "
+        f"the control's range, {verdict_words(r.verdict('coupled.no_outperform'))}); in the "
+        f"paper's one-way model with its printed hinge terms it "
         f"{'holds' if r.holds('span.no_outperform') else 'fails'} "
-        f"({verdict_words(r.verdict('span.no_outperform'))}): the best wing, {who}, flies "
+        f"({verdict_words(r.verdict('span.no_outperform'))}): its best wing, {who}, flies "
         f"{_sig4(best_all)} times the control's range, against {_sig4(best_tips)} for the best "
-        f"tip-flexible one (why: the hinge's natural frequency against the tumbling rate).",
-        "fig-hinge-frequency", "Spanwise flexibility, which way do they bend", chapter='spanwise')
+        f"tip-flexible one. {tumbling(r)}",
+        "fig-spanwise-performance", "Spanwise flexibility, flight performance", chapter='spanwise')
+
+
+def tumbling(r: Rows) -> str:
+    """The 'all wings tumble' sentence of :func:`flexible_base`."""
+    paper, cpl = r.value("flight.all_tumble"), r.value("coupled.all_tumble")
+    return (f"'All wings settled into an auto-rotating (tumbling) motion': of flexwing's Table 1 "
+            f"designs, {100 * cpl:.0f} % tumble in the coupled model "
+            f"({verdict_words(r.verdict('coupled.all_tumble'))}) and {100 * paper:.0f} % in the "
+            f"paper's model with its printed hinge terms "
+            f"({verdict_words(r.verdict('flight.all_tumble'))}).")
 
 
 def _unit_of(row: dict) -> str:
@@ -150,12 +165,20 @@ def _with_unit(x: float, unit: str) -> str:
 def bending_direction(r: Rows) -> Finding:
     tips, base = r.value("span.tips_up_sim"), r.value("span.base_down_sim")
     ratio = r.value("scaling.tips_ratio")
+    unit = _unit_of(r("span.base_down_sim"))
     base_text = ("and a flexible base bends down" if r.holds("span.base_down_sim") else
                  "while a flexible base, predicted to bend down, reaches a largest tip "
-                 f"displacement of {_with_unit(base, _unit_of(r('span.base_down_sim')))}")
+                 f"displacement of {_with_unit(base, unit)}")
+    cpl_tips, cpl_base = r.holds("coupled.tips_up"), r.holds("coupled.base_down")
+    cpl = (f"tips {'bend up' if cpl_tips else 'do not bend up visibly'} "
+           f"({verdict_words(r.verdict('coupled.tips_up'))}) and a flexible base "
+           f"{'bends down' if cpl_base else 'does not bend down visibly'} (largest tip "
+           f"displacement {_with_unit(r.value('coupled.base_down'), unit)}, "
+           f"{verdict_words(r.verdict('coupled.base_down'))})")
     return Finding(
         f"The scaling law's moment ratio for flexible tips is {ratio:.2f}, the paper's 3/2 "
-        f"({verdict_words(r.verdict('scaling.tips_ratio'))}); in flight the tips "
+        f"({verdict_words(r.verdict('scaling.tips_ratio'))}); in the coupled model {cpl}; in "
+        f"the paper's model with its printed hinge terms the tips "
         f"{'bend up' if r.holds('span.tips_up_sim') else 'do not bend up'} (smallest tip "
         f"displacement {_with_unit(tips, _unit_of(r('span.tips_up_sim')))}, "
         f"{verdict_words(r.verdict('span.tips_up_sim'))}) {base_text} "
@@ -167,9 +190,9 @@ def buckling(r: Rows, fold_below: float | None = None) -> Finding:
     nb = r.value("scaling.buckling")
     fold = ""
     if fold_below is not None and fold_below > 0:
-        fold = (f"; in flight, though, the hinge of a flexible base folds below $L_r/L$ ≈ "
-                f"{fold_below:.2f}, where its net stiffness $K - I_x\\dot\\theta^2$ turns "
-                f"negative")
+        fold = (f"; only flexwing's derived hinge-on-axis variant folds a flexible base "
+                f"(below $L_r/L$ ≈ {fold_below:.2f}), which neither the printed hinge terms "
+                f"nor the coupled model do")
     return Finding(
         f"By the paper's measure no wing is near inertial buckling: the largest "
         f"$(F_c/F_e)^{{1/4}}$ is {nb:.2f}, {'below' if nb < 4.73 else 'above'} the threshold "
@@ -233,14 +256,25 @@ def stiffness_form(r: Rows) -> Finding:
 
 
 def coupled_model(r: Rows) -> Finding:
-    best = r.value("coupled.no_outperform")
-    decoupled = r.value("span.no_outperform")
+    """What the consistent model says of the paper's spanwise sentences (the comparison with
+    the paper's printed model is :func:`flexible_base`'s)."""
+    loss = r.value("coupled.significant_decrease")
+    gain, best = r.value("coupled.improvement"), r.value("coupled.optimum")
+    window = r.value("coupled.window")
+    lost = ("reproduces" if r.holds("coupled.significant_decrease") else "does not reproduce")
     return Finding(
-        f"In flexwing's mechanics-consistent coupled wing (an extension, not the paper's model) "
-        f"no spanwise wing outperforms the control either: the best flies {_sig4(best)} times "
-        f"the control's range ({verdict_words(r.verdict('coupled.no_outperform'))}), against "
-        f"{_sig4(decoupled)} for the best wing of the decoupled model as flexwing reads it (its "
-        f"derived hinge terms, a variant of the paper's printed ones).",
+        f"flexwing's mechanics-consistent coupled wing (the physical baseline; an extension, "
+        f"not the paper's model) {lost} the losses of the most flexible wings, the better of "
+        f"the two flying {loss:.2f} times the control's range "
+        f"({verdict_words(r.verdict('coupled.significant_decrease'))}), "
+        f"{'but not' if r.holds('coupled.significant_decrease') else 'nor'} the measured "
+        f"gain: its longest tip-family flight is at $L_r/L$ = {best:.3g}"
+        + (" (the rigid wing)" if best >= 1 else "") +
+        f" against the measured optimum 0.75 ({verdict_words(r.verdict('coupled.optimum'))}), "
+        f"a range gain of {_pct(gain)} % against the measured 15 % "
+        f"({verdict_words(r.verdict('coupled.improvement'))}), and "
+        f"{100 * window:.0f} % of the tip wings in the window 0.25 ≲ $L_r/L$ < 1 outperform "
+        f"the control ({verdict_words(r.verdict('coupled.window'))}).",
         "tbl-coupled-claims", "The coupled articulated wing", chapter="coupled")
 
 
@@ -279,7 +313,9 @@ def central_claim(r: Rows) -> Finding:
         f"Put to a physical test, flutter does not explain the 15 % gain at $L_r/L$ = 0.75: "
         f"in flight its tips {flutter} the reduced velocity at which the paper's own tunnel saw "
         f"no flutter ({verdict_words(r.verdict('ext.central.flutter_in_flight'))}); the same "
-        f"wing with rigid tips {twin}, and flexibility's share of the gain is {flex:+.2f} %; "
+        f"wing with rigid tips {twin}, and flexibility's share of the gain is {flex:+.2f} % "
+        f"in the coupled model and {_pct(r.value('ext.central.flexibility_calibrated'))} % "
+        f"with the coefficients calibrated to the control; "
         f"the tunnel's largest deficit credited as pure drag saving buys "
         f"{_pct(r.value('ext.central.extension_top'))} %; seven drops per wing resolve "
         f"differences above {r.value('ext.central.resolution'):.1f} % if the quoted ±1° is one "
@@ -298,6 +334,10 @@ CHAPTER_ONLY = (stiffness_form, tunnel_flutter, added_mass)
 #: The registry rows the findings read (the tests check that each exists).
 USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.range",
             "flight.tips075.range", "span.no_outperform_tips", "span.no_outperform",
+            "coupled.no_outperform", "flight.all_tumble", "coupled.all_tumble",
+            "coupled.significant_decrease", "coupled.improvement", "coupled.optimum",
+            "coupled.window",
+            "coupled.tips_up", "coupled.base_down",
             "span.tips_up_sim", "span.base_down_sim", "scaling.tips_ratio", "scaling.buckling",
             "table1.I_star", "design.Cy_formula", "table1.Cy", "chord.beta_equal",
             "chord.beta_value", "chord.monotonic_edges", "s_chord.transition",
@@ -305,7 +345,8 @@ USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.r
             "ext.added_mass.control.beta", "ext.added_mass.control.range",
             "flight.tips075.gain", "span.significant_decrease", "ext.central.flutter_in_flight",
             "ext.central.flexibility_coupled", "ext.central.extension_top",
-            "ext.central.resolution", "ext.central.layout_alone")
+            "ext.central.resolution", "ext.central.layout_alone",
+            "ext.central.flexibility_calibrated")
 
 
 def _call(f, rows: Rows, fold_below: float | None):
@@ -345,8 +386,9 @@ def counts_sentence(score: pd.DataFrame) -> str:
 def findings(score: pd.DataFrame, fold_below: float | None = None) -> list[Finding]:
     """Every front-page finding, most important first, built from ``score`` (the output of
     ``claims.evaluate()``) and, for the buckling finding, ``fold_below``: the L_r/L below which
-    a flexible base's hinge folds in the simulations (``studies.paper.fold_threshold``), when
-    given."""
+    a flexible base's hinge folds in flexwing's derived-terms variant
+    (``studies.paper.fold_threshold(..., "derived")``), when given; the finding attributes it to
+    that variant."""
     rows = Rows(score)
     return [_call(f, rows, fold_below) for f in FINDINGS]
 
@@ -577,6 +619,20 @@ CHAPTERS: dict[str, Chapter] = {
         lambda r: ("Weak: the measured circulations are not in the text, and a quasi-steady "
                    "model has no tip vortex; flexwing tests the premises and a labelled model "
                    "extension, not the mechanism itself.")),
+    "central_claim": Chapter(
+        lambda r: (f"Wings with flexible tips at $L_r/L$ = 0.75 fly about "
+                   f"{_stated(r, 'flight.tips075.gain')} % farther than the rigid control; "
+                   f"the paper's model cannot explain it, and flutter weakening the tip "
+                   f"vortex is the candidate mechanism."),
+        lambda r: ("An extension of flexwing's own: beam theory with a 2-D added-mass estimate, "
+                   "the paper's own tunnel observations as the flutter anchor, a resolution "
+                   "estimate that rests on reading the quoted ±1° as one flight's scatter, and a "
+                   "rigid-tip twin flown in every model flexwing has, the calibrated one "
+                   f"included (where flexibility owns "
+                   f"{_pct(r.value('ext.central.flexibility_calibrated'))} % of range: "
+                   f"{_verdict_of(r, 'ext.central.flexibility_calibrated')} from the claimed "
+                   "gain). The models have no tip vortex, so they bound the mechanism; they "
+                   "do not test it.")),
     "coupled": Chapter(
         lambda r: ("Nothing directly: this chapter asks whether the paper's spanwise "
                    "statements survive when the articulated wing is made a consistent "
