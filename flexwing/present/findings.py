@@ -486,8 +486,18 @@ def verdict_counts(score: pd.DataFrame) -> pd.DataFrame:
     return table.loc[:, [v for v in COUNTED if table[v].sum() > 0 or v in COUNTED[:2]]]
 
 
+#: Each verdict after a count of one.
+VERDICT_PHRASES_ONE = {"reproduced": "is reproduced", "differs": "differs",
+                       "ambiguous reading": "is an ambiguous reading of the text",
+                       "not testable with this model": "cannot be tested with this model",
+                       "outside the model's validity": "lies outside the model's validity",
+                       "needs data": "needs data the text does not give",
+                       "error": "could not be computed"}
+
+
 def _said(tot: pd.Series) -> str:
-    said = [f"{int(tot[v])} {VERDICT_PHRASES[v]}" for v in tot.index if tot[v]]
+    said = [f"{int(tot[v])} {(VERDICT_PHRASES_ONE if int(tot[v]) == 1 else VERDICT_PHRASES)[v]}"
+            for v in tot.index if tot[v]]
     return ", ".join(said[:-1]) + (" and " if len(said) > 1 else "") + said[-1] if said else ""
 
 
