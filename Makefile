@@ -119,13 +119,17 @@ test-py: $(STAMP)
 
 # Opens every page of the built book in headless Chromium (Debian's package, installed here
 # when missing) with the network off, at 1400 px and at a phone's 390 px, and runs axe-core on
-# each (its findings, the phone's and the scorecard's fail only with BROWSER_CHECK_STRICT=1);
-# screenshots go to book/_build/screenshots.
+# each: any serious or critical accessibility finding, any phone-layout fault (clipped text,
+# an equation or caption past its box, a table cell broken letter by letter) and a scorecard
+# that does not filter, sort or fit fails (BROWSER_CHECK_STRICT=0 prints them as warnings);
+# screenshots go to book/_build/screenshots. Then it prints the whole PDF (`make pdf`), whose
+# check of every page's text against its HTML gates CI as well.
 test-browser: $(STAMP) $(AXE_JS)
 	@test -f book/_build/html/index.html || $(MAKE) book
 	@command -v chromium >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq chromium)
 	@command -v pdftotext >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq poppler-utils)
 	AXE_JS=$(AXE_JS) $(BIN)/python tools/browser_check.py book/_build/html book/_build/screenshots
+	$(BIN)/python tools/make_pdf.py book/_build/html book/_build/pdf/flexwing.pdf
 
 # axe-core, the accessibility rules the browser check runs on every page: npm's package, pinned,
 # fetched at test time like Chromium (npm from Debian when missing).

@@ -22,6 +22,15 @@ def test_symbols_are_typeset_and_code_names_are_not():
     assert typeset_html("x < y & z") == "x &lt; y &amp; z"
 
 
+def test_claims_tables_typeset_the_quotes_symbols():
+    from flexwing.present.scorecard import typeset_myst
+
+    out = typeset_myst("an angle beta ~ 43 deg, rho_s = 780 kg/m^3 at L_r/L; `beta` stays code")
+    assert r"$\beta$ ~ 43 deg" in out and r"$\rho_s$" in out and "$L_r/L$" in out
+    assert "`beta` stays code" in out
+    assert typeset_myst("a mass m = 1.3 g") == "a mass m = 1.3 g"  # a lone letter stays text
+
+
 def test_every_registry_row_has_a_permalink_and_a_chapter():
     from flexwing.present import scorecard
     from flexwing.registry import claims
@@ -57,6 +66,21 @@ def test_alt_text_comes_from_the_caption_without_provenance():
     long = "The paper's figure, rebuilt: " + "a long description of the curves. " * 20
     alt = alt_from_caption(long)
     assert len(alt) <= MAX_ALT and alt.endswith(".")
+
+
+def test_theme_controls_get_names_and_code_names_break_points():
+    from a11y import break_code_names, name_nav_toggles
+
+    nav = ('<ul><li class="toctree-l1 has-children"><a class="reference internal" href="api.html">'
+           'API <code>reference</code></a><details><summary><span class="toctree-toggle" '
+           'role="presentation"><i class="fa-solid fa-chevron-down"></i></span></summary><ul>'
+           '</ul></details></li></ul>')
+    assert '<summary aria-label="Sections of API reference">' in name_nav_toggles(nav)
+    body = ('<span class="pre">flexwing.present.figures_added_mass.control()</span> '
+            '<span class="pre">a.b</span>')
+    out = break_code_names(body)
+    assert "flexwing.<wbr>present.<wbr>figures_<wbr>added_<wbr>mass.<wbr>control()" in out
+    assert '<span class="pre">a.b</span>' in out  # a short name stays whole
 
 
 def test_the_pdf_check_finds_text_cut_at_a_margin():

@@ -70,9 +70,9 @@ AXE_JS = Path(os.environ.get("AXE_JS", "book/_build/axe/node_modules/axe-core/ax
 AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
 #: impacts that fail the check
 AXE_FAIL = ("serious", "critical")
-#: The accessibility, phone and scorecard checks fail the run only with BROWSER_CHECK_STRICT=1;
-#: otherwise they are printed as WARN lines (they are new, and not yet green on every page).
-STRICT = os.environ.get("BROWSER_CHECK_STRICT", "0") == "1"
+#: The accessibility, phone and scorecard checks fail the run like every other check;
+#: BROWSER_CHECK_STRICT=0 prints them as WARN lines instead (to survey a page in progress).
+STRICT = os.environ.get("BROWSER_CHECK_STRICT", "1") != "0"
 #: a figure shown at less than this fraction of its pixel width fails
 MIN_FIGURE_SCALE = 0.75
 #: (page, CSS selector scrolled to the top of the window or None, screenshot name)
@@ -180,14 +180,19 @@ PHONE_JS = r"""() => {
   }
   for (const td of article.querySelectorAll('td, th')) {
     if (td.closest('.dtsp-panesContainer')) continue;
-    const words = (td.innerText || '').trim().split(/\s+/).filter(Boolean).length;
+    // a line may end at a space, after a hyphen, slash or dash, or after a dot or underscore
+    // inside a dotted name (flexwing.present.figures); a cell with more lines than such pieces
+    // breaks inside them, letter by letter
+    const words = (td.innerText || '').trim()
+      .split(/\s+|(?<=[-\/\u2013\u2014_])(?=\S)|(?<=[A-Za-z_]\.)(?=[A-Za-z_])/)
+      .filter(Boolean).length;
     if (!words || td.querySelector('mjx-container, img, svg')) continue;
     const range = document.createRange();
     range.selectNodeContents(td);
     const tops = new Set(Array.from(range.getClientRects()).filter(r => r.width > 0)
                                          .map(r => Math.round(r.top)));
     if (tops.size > words + 1)
-      out.push(`table cell ${name(td)} breaks words: ${words} words on ${tops.size} lines`);
+      out.push(`table cell ${name(td)} breaks words: ${words} pieces on ${tops.size} lines`);
   }
   return out;
 }"""

@@ -9,6 +9,17 @@ tools/browser_check.py).
 * Citations: docutils marks each entry of a citation list ``role="doc-biblioentry"``, a role
   ARIA 1.2 deprecates, inside a ``role="list"`` whose children must then be list items; the
   entries become ``role="listitem"``.
+* A hidden code cell's toggle: myst-nb names its ``<summary>`` "Toggle hidden content" while it
+  shows "Show code cell source", so a voice user saying what they see does not reach it (WCAG
+  2.5.3, axe's label-content-name-mismatch); the label is dropped and the visible text is the
+  name.
+* Long code names (``flexwing.present.figures_added_mass.control_comparison()`` in a caption's
+  "Made by" note) get a line-break opportunity (``<wbr>``) after each dot and underscore, so that
+  on a phone they wrap at those points instead of running past the column (flexwing.css lets
+  the theme's one-line ``span.pre`` wrap).
+* The sidebar's expand buttons: the theme's ``<summary>`` holds only a chevron icon and has no
+  name at all (axe's summary-name); each is named after the entry it opens ("Sections of API
+  reference"), in the navigation HTML the theme generates for every page.
 """
 
 from __future__ import annotations
@@ -60,13 +71,58 @@ def _doctree_resolved(app, doctree, docname):
                            location=img)
 
 
+#: myst-nb's toggle of a hidden cell: an aria-label that is not the text it shows
+_HIDE_CELL_SUMMARY = '<summary aria-label="Toggle hidden content">'
+#: a code name's text in the theme's markup; only names longer than this get break points
+_PRE = re.compile(r'(<span class="pre">)([^<]*)(</span>)')
+MIN_BREAK = 16
+
+
+def break_code_names(body: str) -> str:
+    """Every long code name of ``body`` with ``<wbr>`` after its dots and underscores."""
+    def wbr(m):
+        text = m.group(2)
+        if len(text) <= MIN_BREAK or not re.search(r"[._]", text):
+            return m.group(0)
+        return m.group(1) + re.sub(r"([._])(?=[\w(])", r"\1<wbr>", text) + m.group(3)
+
+    return _PRE.sub(wbr, body)
+
+
+def name_nav_toggles(nav):
+    """The sidebar's navigation (the theme's BeautifulSoup tree, or its HTML) with every
+    nameless expand button (``<summary>`` holding only the chevron) named after the entry it
+    opens."""
+    from bs4 import BeautifulSoup
+
+    soup = BeautifulSoup(nav, "html.parser") if isinstance(nav, str) else nav
+    for li in soup.select("li.has-children"):
+        link = li.find("a", recursive=False)
+        summary = li.select_one(":scope > details > summary")
+        if link is not None and summary is not None and not summary.get_text(strip=True):
+            summary["aria-label"] = f"Sections of {link.get_text(' ', strip=True)}"
+    return str(soup) if isinstance(nav, str) else soup
+
+
 def _page_context(app, pagename, templatename, context, doctree):
     body = context.get("body")
     if body and 'role="doc-biblioentry"' in body:
-        context["body"] = body.replace('role="doc-biblioentry"', 'role="listitem"')
+        body = context["body"] = body.replace('role="doc-biblioentry"', 'role="listitem"')
+    if body and _HIDE_CELL_SUMMARY in body:
+        body = context["body"] = body.replace(_HIDE_CELL_SUMMARY, "<summary>")
+    if body and '<span class="pre">' in body:
+        context["body"] = break_code_names(body)
+    toctree = context.get("generate_toctree_html")
+    if callable(toctree) and not getattr(toctree, "_flexwing_named", False):
+        def generate_toctree_html(*args, **kwargs):
+            return name_nav_toggles(toctree(*args, **kwargs))
+
+        generate_toctree_html._flexwing_named = True
+        context["generate_toctree_html"] = generate_toctree_html
 
 
 def setup(app):
     app.connect("doctree-resolved", _doctree_resolved)
-    app.connect("html-page-context", _page_context)
+    # after the theme's handler (priority 500), which puts generate_toctree_html in the context
+    app.connect("html-page-context", _page_context, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -280,7 +280,7 @@ def table_markdown(score: pd.DataFrame, roles=("claim",), see: bool = True,
         if row.get("root"):
             notes.append(f"restates root discrepancy *{row['root']}*")
         ident = f"`{row['id']}`" if see else claim_link(row["id"])  # chapters link the row
-        claim = f"{_cell(claim)}{origin} <br>" + " · ".join(notes) + f" · {ident}"
+        claim = f"{_cell(typeset_myst(claim))}{origin} <br>" + " · ".join(notes) + f" · {ident}"
         if why and row.get("note"):
             claim += f" <br>*Why*: {_cell(row['note'])}"
         line = f"| {claim} | {_cell(paper)} | {_cell(flex)} | {badge(row)} |"
@@ -398,6 +398,28 @@ def _strong(token: str) -> bool:
 
     return any("_" in p or SYMBOLS.get(p, p).startswith("\\") for p in re.split(r"\s?/\s?",
                                                                               token))
+
+
+def typeset_myst(text: str) -> str:
+    """``text`` for a MyST table cell with the paper's symbols written in ASCII (``beta``,
+    ``rho_s``, ``L_r/L``) as ``$...$`` math in the book's notation, as :func:`typeset_html` does
+    for the interactive table; literals (backticks) and math already there are left alone."""
+    from flexwing.base.notation import SYMBOLS
+
+    out = []
+    for k, part in enumerate(re.split(r"(`[^`]*`|\$[^$]*\$)", str(text))):
+        if k % 2:  # a literal or math
+            out.append(part)
+            continue
+        pos = 0
+        for m in _symbol_pattern().finditer(part):
+            if not _strong(m.group()):
+                continue
+            tex = "/".join(SYMBOLS[q] for q in re.split(r"\s?/\s?", m.group()))
+            out += [part[pos:m.start()], f"${tex}$"]
+            pos = m.end()
+        out.append(part[pos:])
+    return "".join(out)
 
 
 def typeset_html(text: str) -> str:
@@ -557,6 +579,13 @@ def tool_frame(score: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: Columns the interactive scorecard shows (a column of the page's width at 1400 px holds
+#: them); the others (the verdicts at half and double the threshold, the root discrepancy, the
+#: verdict on the predictive interval, the registry's further fields) are hidden until the
+#: reader picks them with the table's "More columns" button, and are searched all the same.
+SHOWN_COLUMNS = ("id", "claim", "chapter", "kind", "paper", "flexwing", "verdict",
+                 "flexwing vs paper")
+
 #: Columns offered as filters (search panes) above the table.
 FILTER_COLUMNS = ("chapter", "kind", "verdict")
 
@@ -604,7 +633,9 @@ _DRAW = r"""function () {
 CAPTION = ("Every row of the registry: its id (a link to the row), the claim in words (where "
            "the paper states it, the tolerance where it is not the default rule, a link to "
            "where the book explains it), the chapter, the row's kind, both values, the verdict "
-           "computed at build time and, where it differs, the factor flexwing / paper.")
+           "computed at build time and, where it differs, the factor flexwing / paper; "
+           "the button More columns adds the verdicts at half and double the threshold, the "
+           "root discrepancy and the registry's further fields.")
 
 
 def tool_html(score: pd.DataFrame, table_id: str = "flexwing-scorecard") -> str:
@@ -612,25 +643,33 @@ def tool_html(score: pd.DataFrame, table_id: str = "flexwing-scorecard") -> str:
     extensions inside the page, so it works offline): search panes for chapter, kind and
     verdict, sorting by any column, a header that stays in view, every row an anchor
     (:func:`claim_anchor`) that the rest of the book links to, math typeset by the book's
-    MathJax after each draw. Narrow screens get one card per claim (``flexwing.css``)."""
+    MathJax after each draw. The columns of :data:`SHOWN_COLUMNS` are shown, the others are
+    a click away ("More columns"). Narrow screens get one card per claim (``flexwing.css``)."""
     import itables
     from itables.javascript import generate_init_offline_itables_html, to_html_datatable
 
     df = tool_frame(score)
+    shown = [c for c in SHOWN_COLUMNS if c in df.columns]
+    df = df[shown + [c for c in df.columns if c not in shown]]
     cols = list(df.columns)
     panes = [cols.index(c) for c in FILTER_COLUMNS if c in cols]
+    hidden = list(range(len(shown), len(cols)))
     init = generate_init_offline_itables_html(itables.options.dt_bundle)
     table = to_html_datatable(
         df, caption=CAPTION, table_id=table_id, connected=False, allow_html=True, showIndex=False,
         classes="display flexwing-tool", style="width:100%;caption-side:top", paging=False,
         autoWidth=False, scrollX=False,
-        layout={"top2": "searchPanes", "topStart": "info", "topEnd": "search",
+        layout={"top2": "searchPanes", "topStart": "info",
+                "topEnd": ["search", {"buttons": [{"extend": "colvis",
+                                                   "text": "More columns",
+                                                   "columns": hidden}]}],
                 "bottomStart": None, "bottomEnd": None},
         searchPanes={"columns": panes, "cascadePanes": True, "viewTotal": True,
                      "initCollapsed": False, "layout": f"columns-{max(len(panes), 1)}",
                      "dtOpts": {"select": {"style": "multi"}}},
         columnDefs=[{"searchPanes": {"show": True}, "targets": panes},
-                    {"searchPanes": {"show": False}, "targets": "_all"}],
+                    {"searchPanes": {"show": False}, "targets": "_all"},
+                    {"visible": False, "targets": hidden}],
         fixedHeader={"header": True, "headerOffset": itables.JavascriptCode(
             "(document.querySelector('.bd-header')?.offsetHeight || 0)")},
         createdRow=itables.JavascriptFunction(_CREATED_ROW),
