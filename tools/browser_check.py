@@ -13,7 +13,8 @@ Checks, for each page at a 1400 x 900 window:
 * accessibility: axe-core (the npm package, installed by ``make test-browser`` into
   book/_build/axe; another copy can be named by ``AXE_JS``) runs its WCAG 2.1 A/AA rules on the
   whole page, theme included; any violation of impact "serious" or "critical" fails, and the
-  counts by impact of every page go to SCREENSHOT_DIR/axe.json;
+  counts by impact of every page go to SCREENSHOT_DIR/axe.json (``BROWSER_CHECK_STRICT=0``
+  turns these, the phone's and the scorecard's failures into warnings);
 
 then every page again in a phone's window, 390 x 844 (:data:`PHONE`):
 
@@ -98,18 +99,9 @@ LAYOUT_JS = r"""(minScale) => {
     const id = t.id || (t.closest('[id]') && t.closest('[id]').id) || '';
     return (id ? '#' + id + ' ' : '') + (cap ? '"' + cap.innerText.trim().slice(0, 70) + '"' : '');
   };
-  // The scorecard's interactive table (DataTables, through itables) is a tool that scrolls
-  // sideways inside its own scroll box, with a scrollbar as the cue; it is exempt when that box
-  // exists. Every static table must fit its column.
-  const inScrollTool = (t) => {
-    const tool = t.closest('.dt-container, .dataTables_wrapper');
-    if (!tool) return false;
-    for (let el = t.parentElement; el && el !== tool.parentElement; el = el.parentElement)
-      if (['auto', 'scroll'].includes(getComputedStyle(el).overflowX)) return true;
-    return false;
-  };
+  // every table must fit its column, the scorecard's interactive one included (its extra
+  // columns are behind its More columns button)
   for (const t of article.querySelectorAll('table')) {
-    if (inScrollTool(t)) continue;
     const w = t.getBoundingClientRect().width;
     const box = t.parentElement;
     const scrolls = box && box.scrollWidth > box.clientWidth + 1 &&
@@ -184,7 +176,7 @@ PHONE_JS = r"""() => {
     // inside a dotted name (flexwing.present.figures); a cell with more lines than such pieces
     // breaks inside them, letter by letter
     const words = (td.innerText || '').trim()
-      .split(/\s+|(?<=[-\/\u2013\u2014_])(?=\S)|(?<=[A-Za-z_]\.)(?=[A-Za-z_])/)
+      .split(/\s+|(?<=[-\/\u2013\u2014_])(?=\S)|(?<=[A-Za-z0-9_]\.(?=[A-Za-z_])/)
       .filter(Boolean).length;
     if (!words || td.querySelector('mjx-container, img, svg')) continue;
     const range = document.createRange();

@@ -75,7 +75,7 @@ def _doctree_resolved(app, doctree, docname):
 _HIDE_CELL_SUMMARY = '<summary aria-label="Toggle hidden content">'
 #: a code name's text in the theme's markup; only names longer than this get break points
 _PRE = re.compile(r'(<span class="pre">)([^<]*)(</span>)')
-MIN_BREAK = 16
+MIN_BREAK = 10
 
 
 def break_code_names(body: str) -> str:
