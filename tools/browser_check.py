@@ -176,7 +176,7 @@ PHONE_JS = r"""() => {
     // inside a dotted name (flexwing.present.figures); a cell with more lines than such pieces
     // breaks inside them, letter by letter
     const words = (td.innerText || '').trim()
-      .split(/\s+|(?<=[-\/\u2013\u2014_])(?=\S)|(?<=[A-Za-z0-9_]\.(?=[A-Za-z_])/)
+      .split(/\s+|(?<=[-\/\u2013\u2014_])(?=\S)|(?<=[A-Za-z0-9_]\.)(?=[A-Za-z_])/)
       .filter(Boolean).length;
     if (!words || td.querySelector('mjx-container, img, svg')) continue;
     const range = document.createRange();
