@@ -19,12 +19,14 @@ Checks (exit status 1 on any failure):
   loses letters there, so it fails.
 
 Usage: python tools/make_pdf.py [BUILD_DIR] [OUT_PDF]
+(``PAGES=intro,spanwise`` prints only those pages, for a quicker look.)
 """
 
 from __future__ import annotations
 
 import datetime
 import html
+import os
 import shutil
 import subprocess
 import sys
@@ -61,7 +63,9 @@ html, body { font-size: 10pt !important; }
   { display: block !important; min-width: 0 !important; }
 .bd-sidebar-secondary, .bd-toc, #pst-secondary-sidebar { display: none !important; }
 table { font-size: 7.5pt !important; width: 100% !important; table-layout: auto !important; }
-table td, table th { white-space: normal !important; overflow-wrap: anywhere !important;
+/* a cell breaks a word only when the word is wider than its whole column (break-word, not
+   anywhere: "anywhere" let the table squeeze headers to "reproduce|d", "settin|gs") */
+table td, table th { white-space: normal !important; overflow-wrap: break-word !important;
   padding: 2px 4px !important; }
 table a[href*="#equation-"], table .math, table mjx-container { white-space: nowrap !important; }
 .pst-scrollable-table-container, .table-wrapper { overflow: visible !important; }
@@ -120,9 +124,13 @@ TEXT_JS = r"""() => {
     let cur = '';
     const walk = (n) => {
       if (n.nodeType === 3) { cur += n.nodeValue; return; }
-      if (n.nodeType !== 1) return;
+      if (n.nodeType !== 1 || n.nodeName === 'WBR') return;  // a break point, not a gap
       if (skip(n)) { runs.push(cur); cur = ''; return; }
+      // a block or a line break inside the cell separates words ("agree." / "Main text")
+      const gap = n.nodeName === 'BR' || getComputedStyle(n).display !== 'inline' ? ' ' : '';
+      cur += gap;
       for (const c of n.childNodes) walk(c);
+      cur += gap;
     };
     walk(b);
     runs.push(cur);
@@ -145,18 +153,22 @@ def _words(text: str) -> list[str]:
     return [w for w in (letters(t) for t in text.split()) if w]
 
 
+#: a word may be printed broken over this many lines (a long code name at its dots)
+MAX_PIECES = 4
+
+
 def _match_from(words: list[str], toks: list[str], j: int, slack: int) -> bool:
     """``words`` in order in ``toks`` from ``toks[j]`` on, with at most ``slack`` other tokens
-    between them in all (typeset math, a neighbouring table cell) and a word broken across two
-    lines at a hyphen read as one."""
+    between them in all (typeset math, a neighbouring table cell) and a word broken across
+    lines (at a hyphen, or a code name at its dots: up to :data:`MAX_PIECES` lines) read as
+    one."""
     skipped = 0
     for w in words:
         while j < len(toks):
-            if toks[j] == w:
-                j += 1
-                break
-            if j + 1 < len(toks) and toks[j] + toks[j + 1] == w:
-                j += 2
+            n = next((k for k in range(1, MAX_PIECES + 1)
+                      if "".join(toks[j:j + k]) == w and j + k <= len(toks)), 0)
+            if n:
+                j += n
                 break
             j += 1
             skipped += 1
@@ -187,8 +199,9 @@ def lost_text(runs: list[str], pages: list[str]) -> list[tuple[str, int]]:
             continue
         slack = 2 * len(words) + 40
         starts = where.get(words[0], [])
-        if len(words[0]) > 1 and not starts:  # the first word may be the tail of a hyphen
-            starts = [j for j in range(len(toks) - 1) if toks[j] + toks[j + 1] == words[0]]
+        if len(words[0]) > 1 and not starts:  # the first word may be broken over lines
+            starts = [j for j in range(len(toks) - 1)
+                      if words[0].startswith(toks[j] + toks[j + 1])]
         if any(_match_from(words, toks, j, slack) for j in starts):
             continue
         lost.append((" ".join(run.split())[:90], page_of[starts[0]] if starts else 0))
@@ -344,7 +357,10 @@ def main(build=ROOT / "book" / "_build" / "html",
         context = browser.new_context(viewport={"width": 1100, "height": 1400})
         context.route("**/*", lambda r: r.continue_() if r.request.url.startswith(
             (base, "data:", "blob:")) else r.abort())
-        for name in toc_pages():
+        names = toc_pages()
+        if os.environ.get("PAGES"):  # a quicker check of some pages: PAGES=intro,spanwise
+            names = [n for n in names if n in os.environ["PAGES"].split(",")]
+        for name in names:
             if not (build / f"{name}.html").exists():
                 failures.append(f"{name}.html: in _toc.yml but not built")
                 continue
