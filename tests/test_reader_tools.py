@@ -100,6 +100,19 @@ def test_the_pdf_check_finds_text_cut_at_a_margin():
                      ["the net stiffness ˙2 K − Ix θ is close to zero here"]) == []
 
 
+def test_the_pdf_check_reads_table_cells_word_by_word():
+    from make_pdf import lost_words
+
+    cells = ["the pressure force (rho U^2/2)(L_f^2/3) lacks the width", "model-parameter table"]
+    # the text layer interleaves a row's cells and breaks a code name over lines
+    layer = ["the pressure force (rho U^2/2)   differs\n(L_f^2/3) lacks the   model-\n"
+             "width   parameter table"]
+    assert lost_words(cells, layer) == []
+    cut = ["the pressure orce (rho U^2/2)   differs\n(L_f^2/3) lacks the   model-\n"
+           "width   arameter table"]
+    assert [r for r, _ in lost_words(cells, cut)] == cells
+
+
 @pytest.mark.parametrize("text", ["Spanwise flexibility", "ﬂight", "Fig. 3(d)"])
 def test_letters_fold_ligatures_case_and_punctuation(text):
     from make_pdf import letters

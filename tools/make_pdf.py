@@ -109,23 +109,26 @@ OVERFLOW_JS = """() => {
 }"""
 
 #: The printed page's text, in runs that must reach the PDF's text layer unchanged: the text
-#: of paragraphs, list items, captions, headings and table cells, split at math and hidden
-#: elements (their text is typeset or not printed).
+#: of paragraphs, list items, captions, headings and table cells, split at math, badges and
+#: hidden elements (their text is typeset, placed apart by the text layer, or not printed);
+#: each run as [text, whether it is in a table].
 TEXT_JS = r"""() => {
   const col = document.querySelector('article.bd-article') || document.body;
   const runs = [];
   const skip = (el) => el.closest('mjx-container, .math, script, style, .headerlink, ' +
-                                  '[aria-hidden="true"], .dtsp-panesContainer, .dt-search') ||
+                                  '[aria-hidden="true"], .dtsp-panesContainer, .dt-search, ' +
+                                  '.sd-badge') ||
                        el.getClientRects().length === 0 ||
                        getComputedStyle(el).visibility === 'hidden';
   const blocks = col.querySelectorAll('p, li, figcaption, caption, h1, h2, h3, td, th, dt, dd');
   for (const b of blocks) {
     if (b.querySelector('p, li, td') || skip(b)) continue;
     let cur = '';
+    const cell = !!b.closest('table');
     const walk = (n) => {
       if (n.nodeType === 3) { cur += n.nodeValue; return; }
       if (n.nodeType !== 1 || n.nodeName === 'WBR') return;  // a break point, not a gap
-      if (skip(n)) { runs.push(cur); cur = ''; return; }
+      if (skip(n)) { runs.push([cur, cell]); cur = ''; return; }
       // a block or a line break inside the cell separates words ("agree." / "Main text")
       const gap = n.nodeName === 'BR' || getComputedStyle(n).display !== 'inline' ? ' ' : '';
       cur += gap;
@@ -133,7 +136,7 @@ TEXT_JS = r"""() => {
       cur += gap;
     };
     walk(b);
-    runs.push(cur);
+    runs.push([cur, cell]);
   }
   return runs;
 }"""
@@ -205,6 +208,33 @@ def lost_text(runs: list[str], pages: list[str]) -> list[tuple[str, int]]:
         if any(_match_from(words, toks, j, slack) for j in starts):
             continue
         lost.append((" ".join(run.split())[:90], page_of[starts[0]] if starts else 0))
+    return lost
+
+
+def lost_words(runs: list[str], pages: list[str]) -> list[tuple[str, int]]:
+    """The runs of a table's cells with a word that is nowhere in the PDF's text layer of
+    these pages, neither whole nor as pieces printed on consecutive lines. Cells are checked
+    word by word, not in order as :func:`lost_text` does: the text layer reads a table's row
+    across its cells line by line, interleaving them. A word cut at a margin is still caught
+    unless the same cut word happens to be printed elsewhere in the chapter."""
+    toks = [w for text in pages for w in _words(text)]
+    have = set(toks)
+    joined = {"".join(toks[j:j + k]) for k in range(2, MAX_PIECES + 1)
+              for j in range(len(toks) - k + 1)}
+
+    def found(w: str) -> bool:
+        return (w in have or w in joined
+                or any(w[:i] in have and w[i:] in have for i in range(1, len(w))))
+
+    lost = []
+    for run in runs:
+        words = _words(run)
+        if len("".join(words)) < MIN_RUN:
+            continue
+        if not all(found(w) for w in words):
+            first = next((k + 1 for k, text in enumerate(pages)
+                          if words[0] in _words(text)), 0)
+            lost.append((" ".join(run.split())[:90], first))
     return lost
 
 
@@ -388,7 +418,9 @@ def main(build=ROOT / "book" / "_build" / "html",
             page.pdf(path=str(pdf), format="A4", print_background=True, margin=MARGIN)
             page.close()
             text = pdf_pages_text(pdf)
-            for run, at in lost_text(runs, text):
+            prose = [r for r, in_table in runs if not in_table]
+            cells = [r for r, in_table in runs if in_table]
+            for run, at in lost_text(prose, text) + lost_words(cells, text):
                 failures.append(f"{name}.html: text lost in print near its PDF page {at}: "
                                 f"{run!r}")
             parts.append((name, title, heads, pdf, len(PdfReader(pdf).pages), text))
