@@ -181,10 +181,17 @@ PHONE_JS = r"""() => {
     if (!words || td.querySelector('mjx-container, img, svg')) continue;
     const range = document.createRange();
     range.selectNodeContents(td);
-    const tops = new Set(Array.from(range.getClientRects()).filter(r => r.width > 0)
-                                         .map(r => Math.round(r.top)));
-    if (tops.size > words + 1)
-      out.push(`table cell ${name(td)} breaks words: ${words} pieces on ${tops.size} lines`);
+    // lines: boxes that overlap vertically are one line (a code literal's padded box starts
+    // above the text beside it)
+    const rects = Array.from(range.getClientRects()).filter(r => r.width > 0)
+                       .sort((a, b) => a.top - b.top);
+    let lines = 0, bottom = -Infinity;
+    for (const r of rects) {
+      if (r.top >= bottom - 2) { lines++; bottom = r.bottom; }
+      else bottom = Math.max(bottom, r.bottom);
+    }
+    if (lines > words + 1)
+      out.push(`table cell ${name(td)} breaks words: ${words} pieces on ${lines} lines`);
   }
   return out;
 }"""
