@@ -243,3 +243,18 @@ def test_the_front_page_title_says_what_the_verdicts_say():
     assert v["span.significant_decrease"] == "reproduced"
     assert v["span.no_outperform_tips"] == "reproduced"
     assert v["flight.tips075.range"] != "reproduced"
+
+
+def test_the_coupled_finding_names_the_verdicts_its_open_choices_move():
+    table = pd.DataFrame({"claim": ["coupled.a", "coupled.b", "coupled.c"],
+                          "at O": ["reproduced (1)", "differs (0)", "differs (0.9)"],
+                          "at G": ["reproduced (1)", "reproduced (1)", "differs (0.8)"],
+                          "elements": ["reproduced (1)", "differs (0)", "reproduced (0.7)"]})
+    moved = findings.moved_by_choice(table)
+    assert moved == ["coupled.b", "coupled.c"]
+    text = findings.coupled_model(findings.Rows(fixture()), moved).text
+    assert "2 of the coupled model's verdicts (`coupled.b`, `coupled.c`) move" in text
+    assert "tbl-load-sensitivity" in text and text.endswith(".")
+    none = findings.coupled_model(findings.Rows(fixture()), []).text
+    assert "none of these verdicts moves" in none
+    assert "tbl-load-sensitivity" not in findings.coupled_model(findings.Rows(fixture())).text

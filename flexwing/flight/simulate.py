@@ -24,7 +24,7 @@ from flexwing import models
 from flexwing.base import validate
 from flexwing.base.errors import DidNotLand, IntegratorGaveUp
 from flexwing.flight import integration, release
-from flexwing.models import articulated
+from flexwing.models import articulated, coupled
 from flexwing.paper.constants import COEFFICIENT_FORMS, Paper
 from flexwing.paper.designs import SPANWISE, Wing
 
@@ -109,6 +109,19 @@ def _check_flight_inputs(wing, paper, form, I, model, n_quad, stiffness_factor, 
     return wing, paper, name, n_quad
 
 
+def coupled_options(options: dict) -> dict:
+    """Check the coupled model's ``model_options`` (``load_point``, ``added_mass``) without
+    a wing; returns them."""
+    allowed = {"load_point": tuple(coupled.LOAD_POINTS), "added_mass": (True, False)}
+    for k, v in options.items():
+        if k not in allowed:
+            raise ValueError(f"model_options key {k!r}; the coupled model takes "
+                             f"{tuple(allowed)}")
+        if v not in allowed[k] or (k == "added_mass" and not isinstance(v, bool)):
+            raise ValueError(f"{k} = {v!r}; the allowed values are {allowed[k]}")
+    return options
+
+
 def model_for(wing: Wing, model: str | None = None) -> str:
     """"articulated" for a spanwise design with a flexible part, else "rigid"; "coupled"
     (flexwing's extension, :mod:`flexwing.models.coupled`) only when asked for; a wing
@@ -155,6 +168,11 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
     if H is not None:
         H = validate.positive("H", H, unit="m", why="release height")
     spec = models.FLIGHT[name]
+    if model_options and model == "coupled" and name == "rigid":
+        # a spanwise wing at L_r/L = 1 flies the rigid plate: the coupled model's options
+        # (checked as its params would) have no panes to act on, so that sweeps pass them on
+        coupled_options(model_options)
+        model_options = None
     if model_options and not spec.options:
         takers = [k for k, v in models.FLIGHT.items() if v.options]
         raise ValueError(f"model_options = {model_options!r}; only model = "

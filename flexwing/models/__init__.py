@@ -63,7 +63,8 @@ FLIGHT: dict[str, FlightModel] = {
                            fixed={"hinge_terms": (None, "the coupled model derives its own "
                                                   "hinge terms"),
                                   "I": (None, "the coupled model takes its inertia from the "
-                                        "panes' mass layout")}),
+                                        "panes' mass layout")},
+                           options=True),
     "added_mass": FlightModel(added_mass, takes=("I",), options=True),
 }
 

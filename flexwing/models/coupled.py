@@ -18,6 +18,20 @@ as a couple about the tumbling axis; the middle pane's uniform wind integrated e
 rotational lift kR thetadot v_perp at O (v the velocity of O) and the dissipative torque
 -kD thetadot abs(thetadot) on the reference body, as today.
 
+Two open choices of this model, each named once below and stated in ``book/coupled.md``:
+
+* :data:`LOAD_POINTS`, where the whole-wing rotational lift acts (``load_point``): at O with
+  the velocity of O (the default, :data:`LOAD_POINT`), at the centre of mass G with the
+  velocity of G, or distributed over the blade elements, each with its own velocity. The
+  whole-wing couples (the dissipative torque, the lift-torque density) act about the tumbling
+  axis, so their generalized forces are the same on whichever body they act: a couple about
+  -N.y has no component along the hinge axis B.x, the panes' partial angular velocity for
+  gammadot. Only the rotational lift, a force, depends on its point.
+* :data:`ADDED_MASS`, air added mass on the moving panes (``added_mass``, off by default):
+  the 2-D strip estimate :func:`strip_added_mass`, applied to the panes' motion relative to
+  the body (the hinge coordinate); the body's own added mass is left to the paper's fitted
+  coefficients, which were fitted without it.
+
 The right-hand side is the generated code of ``flexwing.models._coupled_generated``
 compiled by numba (``nopython``, cached on disk by numba).
 
@@ -59,6 +73,27 @@ _GENERATED_NOW = hashlib.sha256(Path(gen.__file__).read_bytes()).hexdigest()[:12
 _caller_jit = jit if _GENERATED_NOW == GENERATED_SHA else numba.njit
 
 
+#: Where the whole-wing rotational lift kR thetadot v_perp acts (``params(load_point=...)``):
+#: "O", the reference point with its velocity (the paper's model applies it to the whole wing,
+#: which has no other point); "G", the centre of mass, O + (2 S sin(gamma)/m) z_hat, with the
+#: velocity of G; "elements", per unit span (kR / L) thetadot u_perp at every blade element
+#: with the element's own velocity (the middle pane's share at O). Codes as stored in Params.
+LOAD_POINTS = {"O": 0, "G": 1, "elements": 2}
+#: The default load point: the paper's whole-wing load where flexwing's coupled model first
+#: put it (the sensitivity study is ``studies.coupled.load_sensitivity``).
+LOAD_POINT = "O"
+#: Air added mass on the moving panes, off by default (``params(added_mass=...)``).
+ADDED_MASS = False
+
+
+def strip_added_mass(paper: Paper) -> float:
+    """Added mass per unit area (kg/m^2) of a flat strip of chord W moving normal to itself,
+    the 2-D potential-flow value rho pi (W/2)^2 per unit span (the plate's added mass in
+    normal motion, as in the Andersen-Pesavento-Wang model) divided by W: rho pi W / 4. At
+    the paper's numbers it is about half the areal mass of one sheet (a test checks)."""
+    return paper.materials.rho * math.pi * paper.planform.W / 4
+
+
 class Params(NamedTuple):
     """Parameters of :func:`rhs` (SI)."""
 
@@ -84,6 +119,9 @@ class Params(NamedTuple):
     C_D: float
     C_D0: float
     k_induced: float  # removed induced-drag factor (the tunnel chapter's extension; 0 default)
+    load_point: int = 0  # LOAD_POINTS code of the rotational lift
+    L_total: float = 1.0  # the whole span L (per-length share of kR for "elements")
+    I_a: float = 0.0  # added mass moment of both panes about their hinges (kg m^2)
 
     @property
     def mass(self) -> float:
@@ -97,13 +135,21 @@ class Params(NamedTuple):
 
 def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
            n_quad: int = N_QUAD, stiffness_factor: float = 1.0, induced_drag_cut: float = 0.0,
-           air: bool = True) -> Params:
+           air: bool = True, load_point: str = LOAD_POINT,
+           added_mass: bool = ADDED_MASS) -> Params:
     """Parameters of :func:`rhs` for a spanwise design with a flexible part.
 
     ``stiffness_factor`` multiplies K (the rigid-limit checks); ``air=False`` switches every
-    aerodynamic load off (the mechanics checks). Raises ValueError as the articulated model
-    does for a design or setting outside the model.
+    aerodynamic load off (the mechanics checks), the added mass included; ``load_point``
+    (:data:`LOAD_POINTS`) and ``added_mass`` are the model's two open choices (module
+    docstring). Raises ValueError as the articulated model does for a design or setting
+    outside the model.
     """
+    if load_point not in LOAD_POINTS:
+        raise ValueError(f"load_point = {load_point!r}; the allowed values are "
+                         f"{tuple(LOAD_POINTS)}")
+    if not isinstance(added_mass, bool):
+        raise ValueError(f"added_mass = {added_mass!r}; the allowed values are True, False")
     if wing.family not in SPANWISE:
         raise ValueError(f"family = {wing.family!r}: the coupled model takes one of {SPANWISE}")
     if not (isinstance(n_quad, int) and 1 <= n_quad <= 256):
@@ -133,12 +179,15 @@ def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
     if not (math.isfinite(k_s) and k_s >= 0):
         raise ValueError(f"k_s = {k_s!r} is outside the allowed range [0, inf)")
     on = 1.0 if air else 0.0
+    # both panes: T = 1/2 sum over panes of int m_a W (s gammadot)^2 ds, m_a per unit area
+    I_a = on * (2 * strip_added_mass(paper) * W * span**3 / 3 if added_mass else 0.0)
     f = float
     return Params(f(m_0), f(J_0), f(m_p), f(wing.S_x), f(check_positive("I_x", wing.I_x)),
                   f(J_p), f(y_0), f(body.g), f(K), f(k_s), f(on * paper.materials.rho * W / 2),
                   f(on * body.kR), f(paper.aero.e * W), f(on * body.kD), f(L_mid),
                   np.ascontiguousarray(0.5 * span * (nodes + 1.0), dtype=float),
-                  np.ascontiguousarray(0.5 * span * weights, dtype=float), *coef)
+                  np.ascontiguousarray(0.5 * span * weights, dtype=float), *coef,
+                  LOAD_POINTS[load_point], f(wing.L), f(I_a))
 
 
 # The generated functions, compiled and cached on disk by numba against their own file.
@@ -195,11 +244,31 @@ def generalized_force(y, p):
         Q1 += a1 * Fmx + b1 * Fmz + t1 * tm
         Q2 += a2 * Fmx + b2 * Fmz + t2 * tm
         Q3 += a3 * Fmx + b3 * Fmz + t3 * tm
-    FRx, FRz, tD = -p.kR * om * vz, p.kR * om * vx, -p.kD * om * abs(om)
-    Q0 += r0 * FRx + q0 * FRz + d0 * tD
-    Q1 += r1 * FRx + q1 * FRz + d1 * tD
-    Q2 += r2 * FRx + q2 * FRz + d2 * tD
-    Q3 += r3 * FRx + q3 * FRz + d3 * tD
+    tD = -p.kD * om * abs(om)
+    Q0 += d0 * tD
+    Q1 += d1 * tD
+    Q2 += d2 * tD
+    Q3 += d3 * tD
+    if p.load_point == 1:
+        # at G = O + d z_hat, d = 2 S sin(gamma)/m: partial velocities (1, 0), (0, 1),
+        # dG/dtheta = -d x_hat, dG/dgamma = (2 S cos(gamma)/m) z_hat; the velocity of G
+        m = p.m_0 + 2 * p.m_p
+        dG, dGg = 2 * p.S * math.sin(ga) / m, 2 * p.S * math.cos(ga) / m
+        vGx = vx - om * dG * c - gd * dGg * sn
+        vGz = vz - om * dG * sn + gd * dGg * c
+        FRx, FRz = -p.kR * om * vGz, p.kR * om * vGx
+        Q0 += FRx
+        Q1 += FRz
+        Q2 += -dG * (FRx * c + FRz * sn)
+        Q3 += dGg * (-FRx * sn + FRz * c)
+    else:
+        # at O (all of it, or the middle pane's share when distributed over the elements)
+        share = 1.0 if p.load_point == 0 else p.L_mid / p.L_total
+        FRx, FRz = -share * p.kR * om * vz, share * p.kR * om * vx
+        Q0 += r0 * FRx + q0 * FRz
+        Q1 += r1 * FRx + q1 * FRz
+        Q2 += r2 * FRx + q2 * FRz
+        Q3 += r3 * FRx + q3 * FRz
     # blade elements of the two moving panes
     if kf > 0.0:
         for k in range(p.s_k.shape[0]):
@@ -212,6 +281,10 @@ def generalized_force(y, p):
             fx = -kf * spd * (c_D * ux - c_L * un) * w
             fn = -kf * spd * (c_D * un + c_L * ux) * w
             te = -p.kt * kf * c_L * spd * spd * w
+            if p.load_point == 2:  # the rotational lift per unit span, the element's velocity
+                kRl = p.kR / p.L_total * om * w
+                fx -= kRl * un
+                fn += kRl * ux
             Q0 += x0 * fx + n0 * fn + e0 * te
             Q1 += x1 * fx + n1 * fn + e1 * te
             Q2 += x2 * fx + n2 * fn + e2 * te
@@ -225,6 +298,7 @@ def accelerations(y, p):
     (for diagnostics; :func:`rhs` works on scalars)."""
     M00, M01, M02, M03, M11, M12, M13, M22, M23, M33 = _mass_matrix(
         y[4], y[6], p.m_0, p.J_0, p.m_p, p.S, p.I_x, p.J_p)
+    M33 += p.I_a
     M = np.empty((4, 4))
     M[0, 0], M[0, 1], M[0, 2], M[0, 3] = M00, M01, M02, M03
     M[1, 1], M[1, 2], M[1, 3], M[2, 2], M[2, 3], M[3, 3] = M11, M12, M13, M22, M23, M33
@@ -238,6 +312,7 @@ def rhs(t, y, p):
     """Time derivative of the state ``y`` (see module docstring)."""
     M00, M01, M02, M03, M11, M12, M13, M22, M23, M33 = _mass_matrix(
         y[4], y[6], p.m_0, p.J_0, p.m_p, p.S, p.I_x, p.J_p)
+    M33 += p.I_a  # the air's added mass on the panes' motion about their hinges
     Q0, Q1, Q2, Q3 = generalized_force(y, p)
     a0, a1, a2, a3 = _solve4(M00, M01, M02, M03, M11, M12, M13, M22, M23, M33, Q0, Q1, Q2, Q3)
     out = np.empty(8)

@@ -189,7 +189,11 @@ def finding_box(chapter: str):
         from flexwing import studies
 
         fold = studies.paper.fold_threshold("flexible_base")
-    body = findings.box_markdown(score, chapter, counts, fold, evidence=", ".join(links) + ".")
+    moved = None
+    if chapter == "coupled":  # which of its verdicts the model's open choices move
+        moved = findings.moved_by_choice(claims.load_sensitivity())
+    body = findings.box_markdown(score, chapter, counts, fold, evidence=", ".join(links) + ".",
+                                 load_moved=moved)
     if not os.environ.get("FLEXWING_BOOK_BUILD"):  # plain Jupyter: no MyST directive or role
         return Markdown(tables.plain_roles(body).replace(" %s", ""))
     return Markdown(f":::{{admonition}} The finding\n:class: flexwing-finding\n\n{body}\n:::\n")

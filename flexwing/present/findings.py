@@ -255,9 +255,11 @@ def stiffness_form(r: Rows) -> Finding:
         "tbl-stiffness-claims", "Wing stiffness", chapter='stiffness')
 
 
-def coupled_model(r: Rows) -> Finding:
+def coupled_model(r: Rows, load_moved: list | None = None) -> Finding:
     """What the consistent model says of the paper's spanwise sentences (the comparison with
-    the paper's printed model is :func:`flexible_base`'s)."""
+    the paper's printed model is :func:`flexible_base`'s); ``load_moved``, when given, the
+    ids of its rows whose verdict moves with the coupled model's load point or added mass
+    (``claims.load_sensitivity``), named in the sentence."""
     loss = r.value("coupled.significant_decrease")
     gain, best = r.value("coupled.improvement"), r.value("coupled.optimum")
     window = r.value("coupled.window")
@@ -274,8 +276,22 @@ def coupled_model(r: Rows) -> Finding:
         f"a range gain of {_pct(gain)} % against the measured 15 % "
         f"({verdict_words(r.verdict('coupled.improvement'))}), and "
         f"{100 * window:.0f} % of the tip wings in the window 0.25 ≲ $L_r/L$ < 1 outperform "
-        f"the control ({verdict_words(r.verdict('coupled.window'))}).",
-        "tbl-coupled-claims", "The coupled articulated wing", chapter="coupled")
+        f"the control ({verdict_words(r.verdict('coupled.window'))})" + _load_clause(load_moved)
+        + ".", "tbl-coupled-claims", "The coupled articulated wing", chapter="coupled")
+
+
+def _load_clause(moved: list | None) -> str:
+    if moved is None:
+        return ""
+    if not moved:
+        return ("; none of these verdicts moves when the whole-wing rotational lift acts at the "
+                "centre of mass or along the blade elements, or when the panes carry the air's "
+                "added mass")
+    ids = ", ".join(f"`{i}`" for i in moved)
+    return (f"; {len(moved)} of the coupled model's verdicts ({ids}) move when the whole-wing "
+            f"rotational lift acts at the centre of mass or along the blade elements instead "
+            f"of at O, or when the panes carry the air's added mass "
+            f"({{numref}}`Table %s <tbl-load-sensitivity>`)")
 
 
 def tunnel_flutter(r: Rows) -> Finding:
@@ -346,8 +362,10 @@ USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.r
             "ext.central.resolution", "ext.central.layout_alone")
 
 
-def _call(f, rows: Rows, fold_below: float | None):
-    return f(rows, fold_below) if f is buckling else f(rows)
+def _call(f, rows: Rows, fold_below: float | None, load_moved: list | None = None):
+    if f is buckling:
+        return f(rows, fold_below)
+    return f(rows, load_moved) if f is coupled_model else f(rows)
 
 
 def counts(score: pd.DataFrame) -> dict:
@@ -380,20 +398,34 @@ def counts_sentence(score: pd.DataFrame) -> str:
         f"own model misses too)" + (f"; and {tail}" if tail else "") + ".")
 
 
-def findings(score: pd.DataFrame, fold_below: float | None = None) -> list[Finding]:
+def findings(score: pd.DataFrame, fold_below: float | None = None,
+             load_moved: list | None = None) -> list[Finding]:
     """Every front-page finding, most important first, built from ``score`` (the output of
     ``claims.evaluate()``) and, for the buckling finding, ``fold_below``: the L_r/L below which
     a flexible base's hinge folds in flexwing's derived-terms variant
     (``studies.paper.fold_threshold(..., "derived")``), when given; the finding attributes it to
-    that variant."""
+    that variant; and, for the coupled model's finding, ``load_moved`` (:func:`moved_by_choice`
+    of ``claims.load_sensitivity()``), when given."""
     rows = Rows(score)
-    return [_call(f, rows, fold_below) for f in FINDINGS]
+    return [_call(f, rows, fold_below, load_moved) for f in FINDINGS]
 
 
-def markdown(score: pd.DataFrame, fold_below: float | None = None) -> str:
+def moved_by_choice(table: pd.DataFrame) -> list:
+    """The claim ids of a sensitivity table (``claims.load_sensitivity()``: a "claim" column,
+    then one column per choice, the first the scorecard's, cells "verdict (value)") whose
+    verdict differs from the first column's in some other column."""
+    verdicts = table.drop(columns="claim").apply(lambda col: col.str.split(" (", regex=False)
+                                                 .str[0])
+    first = verdicts.iloc[:, 0]
+    moved = (verdicts.iloc[:, 1:].ne(first, axis=0)).any(axis=1)
+    return [c for c, m in zip(table["claim"], moved, strict=True) if m]
+
+
+def markdown(score: pd.DataFrame, fold_below: float | None = None,
+             load_moved: list | None = None) -> str:
     """The findings as a numbered MyST list, each linked to the section that shows it."""
     out = []
-    for k, f in enumerate(findings(score, fold_below), 1):
+    for k, f in enumerate(findings(score, fold_below, load_moved), 1):
         out.append(f"{k}. {f.text} → {_link(f)}")
     return "\n".join(out)
 
@@ -620,15 +652,17 @@ CHAPTERS: dict[str, Chapter] = {
 
 
 def chapter_findings(score: pd.DataFrame, chapter: str,
-                     fold_below: float | None = None) -> list[Finding]:
+                     fold_below: float | None = None,
+                     load_moved: list | None = None) -> list[Finding]:
     """The findings of ``chapter`` (front-page ones first, in their order)."""
     rows = Rows(score)
-    return [f for f in (_call(g, rows, fold_below) for g in FINDINGS + CHAPTER_ONLY)
+    return [f for f in (_call(g, rows, fold_below, load_moved) for g in FINDINGS + CHAPTER_ONLY)
             if f.chapter == chapter]
 
 
 def box_markdown(score: pd.DataFrame, chapter: str, counts: dict[str, int] | None = None,
-                 fold_below: float | None = None, evidence: str = "") -> str:
+                 fold_below: float | None = None, evidence: str = "",
+                 load_moved: list | None = None) -> str:
     """The body of a chapter's finding box (MyST): the paper's claim, what flexwing finds
     (its findings, each linked to its figure or table), the verdict counts of the chapter's
     claims (``counts``: verdict -> number) and how sure. ``evidence`` is appended (links)."""
@@ -637,7 +671,7 @@ def box_markdown(score: pd.DataFrame, chapter: str, counts: dict[str, int] | Non
                        f"{', '.join(CHAPTERS)}")
     spec, rows = CHAPTERS[chapter], Rows(score)
     found = [f"- {f.text} → {_link(f, where=False)}"
-             for f in chapter_findings(score, chapter, fold_below)]
+             for f in chapter_findings(score, chapter, fold_below, load_moved)]
     tally = ""
     if counts:
         n = sum(counts.values())

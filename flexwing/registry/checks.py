@@ -33,6 +33,7 @@ import pandas as pd
 from scipy.optimize import brentq
 
 from flexwing import studies
+from flexwing.derive import scaling
 from flexwing.flight import metrics, release, simulate
 from flexwing.models import stiffness
 from flexwing.paper import designs, quoted
@@ -129,7 +130,8 @@ def window_fraction(low: float | None = None, model: str = "paper") -> float:
 def monotonic_in_ratio(family: str, model: str = "paper") -> float:
     """criteria.monotonic_sign of range against L_r/L (+1: the range falls as L_r/L falls)."""
     r, g = range_ratios(family, model)
-    return float(criteria.monotonic_sign(r, g))
+    floor = criteria.RANGE_NOISE / studies.paper.control_flight().range  # in range ratios
+    return float(criteria.monotonic_sign(r, g, floor))
 
 
 def most_flexible_range_ratio(model: str = "paper") -> float:
@@ -233,7 +235,7 @@ def _tumbling(family: str, table: dict | None = None):
 def chordwise_monotonic(family: str, table: dict | None = None) -> float:
     """criteria.monotonic_sign of range against I* over the tumbling wings of ``family``."""
     df = _tumbling(family, table)
-    return float(criteria.monotonic_sign(df["I_star"], df["range"]))
+    return float(criteria.monotonic_sign(df["I_star"], df["range"], criteria.RANGE_NOISE))
 
 
 def chordwise_slope_ratio(family: str, column: str = "range", split: float | None = None,
@@ -440,12 +442,12 @@ def measured_ranges_sensitivity() -> dict:
     return {f"{q} alone": measured_ranges_fraction(q) for q in ("beta", "V", "Omega")}
 
 
-def flapping_amplitude_min() -> float:
+def flapping_amplitude_min(model: str = "paper") -> float:
     """Smallest flapping amplitude at the tip (mm), (pane length) x sin(max abs(gamma)) over the
-    second half of the flight, over the flying Table 1 spanwise designs."""
+    second half of the flight, over the flying Table 1 spanwise designs, under ``model``."""
     out = []
     for fam in designs.SPANWISE:
-        df = studies.paper.spanwise_sweep(fam)
+        df = spanwise_sweep(fam, model)
         df = df[(df["status"] == "ok") & np.isclose(
             df["ratio"].to_numpy()[:, None], np.asarray(_spanwise_tested())[None, :]).any(1)]
         out += [1e3 * criteria.tip_displacement(a, _pane_length(fam, r))
@@ -453,18 +455,33 @@ def flapping_amplitude_min() -> float:
     return min(out) if out else math.nan
 
 
-def widest_beta_excess() -> float:
+def widest_beta_excess(model: str = "paper") -> float:
     """The smaller, over the two spanwise families, of beta(most flexible flying design) -
-    beta(control) (deg); > 0: the widest flexible wings descend more steeply."""
-    ctrl = studies.paper.spanwise_sweep("flexible_tips")
+    beta(control) (deg), under ``model``; > 0: the widest flexible wings descend more
+    steeply."""
+    ctrl = spanwise_sweep("flexible_tips", model)
     b_ctrl = float(ctrl.loc[np.isclose(ctrl["ratio"], 1.0), "beta_flight"].iloc[0])
     out = []
     for fam in designs.SPANWISE:
-        df = studies.paper.spanwise_sweep(fam)
+        df = spanwise_sweep(fam, model)
         df = df[(df["status"] == "ok") & (df["ratio"] < 1) & df["beta_flight"].notna()
                 & criteria.built(df["ratio"])]
         out.append(float(df.loc[df["ratio"].idxmin(), "beta_flight"]) - b_ctrl)
     return min(out)
+
+
+def max_simulated_buckling(model: str = "paper") -> float:
+    """(F_c/F_e)^(1/4) with each flying spanwise design's own peak simulated tumbling rate,
+    maximised over the grid, under ``model`` (``studies.paper.max_simulated_buckling_number``
+    for the paper's model, the same loop)."""
+    expr = scaling.buckling_number()
+    best = 0.0
+    for fam in designs.SPANWISE:
+        df = spanwise_sweep(fam, model)
+        for _, r in df[(df["status"] == "ok") & (df["ratio"] < 1)].iterrows():
+            w = designs.Wing(fam, r["ratio"])
+            best = max(best, scaling.evaluate(expr, Omega=r["Omega_peak"], ell=w.L_hat))
+    return best
 
 
 def best_range_ratio(families=designs.SPANWISE, model: str = "paper") -> float:

@@ -846,6 +846,25 @@ def detector_sensitivity() -> pd.DataFrame:
     return table
 
 
+def load_sensitivity() -> pd.DataFrame:
+    """How the coupled model's answers to the paper's spanwise sentences (every claim row
+    ``coupled.*``) move with its two open choices, where the whole-wing rotational lift acts
+    and air added mass on the moving panes (``studies.coupled.CASES``): one row per claim, one
+    column per case, each cell "verdict (value)" judged by that claim's registry row exactly
+    as its scorecard verdict is (the first column is the scorecard's)."""
+    rows = [c for c in load() if c.id.startswith("coupled.") and c.role == "claim"]
+    table = {"claim": [c.id for c in rows]}
+    for name, choice in studies.coupled.CASES.items():
+        with studies.coupled.case(*choice):
+            cells = []
+            for c in rows:
+                value = compute(c)
+                v, _ = verdict(c, value, 1.0, readings(c), is_valid(c))
+                cells.append(f"{v} ({scorecard_value(c, value)})")
+            table[name] = cells
+    return pd.DataFrame(table)
+
+
 def format_verdict(row) -> str:
     v = row["verdict"]
     if v == "differs" and row.get("difference") is not None and \

@@ -80,6 +80,11 @@ SAME_RANGE = 0.01
 OUTPERFORM_MARGIN = SAME_RANGE  # "outperform": a range more than SAME_RANGE above the control's
 SAME_ANGLE = 1.0  # deg
 SAME_TRANSIENT = (1 / 400) / 0.16
+#: m: the numerical noise floor of a range, the monotonic tests' ``floor`` (MONOTONIC): the
+#: integration's default tolerance converges a range to better than 1 mm
+#: (``flexwing.flight.integration.RTOL``, tests/test_rigid.py), so two ranges closer than
+#: that are a tie, not a step.
+RANGE_NOISE = 1e-3
 BUILT_RANGE = (0.25, 1.0)
 
 _whole_grid = [False]

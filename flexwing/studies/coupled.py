@@ -30,11 +30,48 @@ GRID = SPANWISE_GRID
 DECOUPLED = "derived"
 
 
-@persistent
-def sweep(family: str):
-    """The coupled model over the spanwise grid (rows as flexwing.flight.sweeps.flight_row)."""
+#: The load placements and air added-mass settings the sensitivity study flies (the coupled
+#: model's two open choices, ``coupled.LOAD_POINTS`` and ``coupled.ADDED_MASS``):
+#: {column name: (load_point, added_mass)}; the first is the model's default.
+CASES = {
+    "at O": (coupled.LOAD_POINT, coupled.ADDED_MASS),
+    "at G": ("G", False),
+    "over the elements": ("elements", False),
+    "at O, added mass": ("O", True),
+    "at G, added mass": ("G", True),
+    "over the elements, added mass": ("elements", True),
+}
+_CASE = [CASES["at O"]]
 
-    return sweeps.sweep(family, GRID, model="coupled")
+
+class case:
+    """Context in which :func:`sweep` (and every study and registry check that reads it) flies
+    the coupled model with ``load_point`` and ``added_mass`` instead of the defaults."""
+
+    def __init__(self, load_point: str, added_mass: bool):
+        simulate.coupled_options({"load_point": load_point, "added_mass": added_mass})
+        self.choice = (load_point, added_mass)
+
+    def __enter__(self):
+        self._before = _CASE[0]
+        _CASE[0] = self.choice
+        return self
+
+    def __exit__(self, *exc):
+        _CASE[0] = self._before
+
+
+def sweep(family: str):
+    """The coupled model over the spanwise grid (rows as flexwing.flight.sweeps.flight_row),
+    with the load point and added mass of the current :class:`case` (the defaults outside
+    one)."""
+    return _sweep(family, *_CASE[0])
+
+
+@persistent
+def _sweep(family: str, load_point: str, added_mass: bool):
+    return sweeps.sweep(family, GRID, model="coupled",
+                        model_options={"load_point": load_point, "added_mass": added_mass})
 
 
 def both(family: str) -> dict:
@@ -335,6 +372,8 @@ def fold_causes(family: str = "flexible_base") -> pd.DataFrame:
 
 #: The studies the chapter and the registry read, for ``make prefill`` (flexwing.prefill).
 PREFILL = ([(f"coupled sweep {f}", sweep, (f,), True) for f in designs.SPANWISE]  # all cores
+           + [(f"coupled sweep {f}, {name}", _sweep, (f, *choice), True)
+              for name, choice in list(CASES.items())[1:] for f in designs.SPANWISE]
            + [("coupled turns flexible_base", turns, ("flexible_base",))]
            + [("coupled softened hinge", softened_hinge, ())]
            + [("coupled dropped-coupling drift", dropped_coupling_drift, ())]
