@@ -143,15 +143,15 @@ def test_the_sensitivity_tables_first_column_is_the_scorecard():
 
 
 def test_a_step_within_the_range_noise_is_a_tie(monkeypatch):
-    """The monotonic rows treat range steps within criteria.RANGE_NOISE as ties (a counter
-    step of integration noise must not flip a verdict), and a real counter step still counts."""
-    from flexwing.registry import checks, criteria
+    """The monotonic rows treat range steps within the measured noise floor
+    (checks.range_noise_floor) as ties, so that a counter-step of integration noise cannot
+    flip a verdict of the sensitivity table, and a real counter-step still counts."""
+    from flexwing.registry import checks
 
-    ctrl = studies.paper.control_flight().range
     r = np.array([0.25, 0.5, 0.75, 0.975])
-    noise = 0.1 * criteria.RANGE_NOISE / ctrl
+    monkeypatch.setattr(checks, "range_noise_floor", lambda: 1e-6)
     monkeypatch.setattr(checks, "range_ratios",
-                        lambda fam, model="paper": (r, np.array([0.6, 0.8, 0.99, 0.99 - noise])))
+                        lambda fam, model="paper": (r, np.array([0.6, 0.8, 0.99, 0.99 - 1e-7])))
     assert checks.monotonic_in_ratio("flexible_tips") == 1
     monkeypatch.setattr(checks, "range_ratios",
                         lambda fam, model="paper": (r, np.array([0.6, 0.8, 0.99, 0.97])))
