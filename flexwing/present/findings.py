@@ -19,7 +19,7 @@ import pandas as pd
 
 from flexwing.base.formatting import fmt
 from flexwing.present import figures
-from flexwing.registry.claims import scorecard_counts
+from flexwing.registry.claims import PAPER_KINDS, scorecard_counts
 
 
 @dataclass(frozen=True)
@@ -211,7 +211,7 @@ def moment_of_inertia(r: Rows) -> Finding:
 
 
 def cauchy(r: Rows) -> Finding:
-    f = r.value("design.Cy_formula")
+    f = 1 / r.value("design.Cy_formula")  # the row records derived / printed
     cy = r.value("table1.Cy")
     form = ("agrees with the derivation" if r.holds("design.Cy_formula") else
             "lacks the width W, so it carries units of 1/m")
@@ -247,7 +247,7 @@ def transition(r: Rows) -> Finding:
 
 
 def stiffness_form(r: Rows) -> Finding:
-    k = r.value("s_stiff.K_h")
+    k = 1 / r.value("s_stiff.K_h")  # the row records derived / printed
     return Finding(
         f"The hinge stiffness $K = 4EJ/\\hat L$ is derived as printed, but its second printed "
         f"form, $EWh^3/3\\hat L$, is {k:.0f} times too stiff, using the three-sheet h for the "
@@ -255,9 +255,11 @@ def stiffness_form(r: Rows) -> Finding:
         "tbl-stiffness-claims", "Wing stiffness", chapter='stiffness')
 
 
-def coupled_model(r: Rows) -> Finding:
+def coupled_model(r: Rows, load_moved: list | None = None) -> Finding:
     """What the consistent model says of the paper's spanwise sentences (the comparison with
-    the paper's printed model is :func:`flexible_base`'s)."""
+    the paper's printed model is :func:`flexible_base`'s); ``load_moved``, when given, the
+    ids of its rows whose verdict moves with the coupled model's load point or added mass
+    (``claims.load_sensitivity``), named in the sentence."""
     loss = r.value("coupled.significant_decrease")
     gain, best = r.value("coupled.improvement"), r.value("coupled.optimum")
     window = r.value("coupled.window")
@@ -274,8 +276,22 @@ def coupled_model(r: Rows) -> Finding:
         f"a range gain of {_pct(gain)} % against the measured 15 % "
         f"({verdict_words(r.verdict('coupled.improvement'))}), and "
         f"{100 * window:.0f} % of the tip wings in the window 0.25 ≲ $L_r/L$ < 1 outperform "
-        f"the control ({verdict_words(r.verdict('coupled.window'))}).",
-        "tbl-coupled-claims", "The coupled articulated wing", chapter="coupled")
+        f"the control ({verdict_words(r.verdict('coupled.window'))})" + _load_clause(load_moved)
+        + ".", "tbl-coupled-claims", "The coupled articulated wing", chapter="coupled")
+
+
+def _load_clause(moved: list | None) -> str:
+    if moved is None:
+        return ""
+    if not moved:
+        return ("; none of these verdicts moves when the whole-wing rotational lift acts at the "
+                "centre of mass or along the blade elements, or when the panes carry the air's "
+                "added mass")
+    ids = ", ".join(f"`{i}`" for i in moved)
+    return (f"; {len(moved)} of the coupled model's verdicts ({ids}) move when the whole-wing "
+            f"rotational lift acts at the centre of mass or along the blade elements instead "
+            f"of at O, or when the panes carry the air's added mass "
+            f"({{numref}}`Table %s <tbl-load-sensitivity>`)")
 
 
 def tunnel_flutter(r: Rows) -> Finding:
@@ -313,7 +329,9 @@ def central_claim(r: Rows) -> Finding:
         f"Put to a physical test, flutter does not explain the 15 % gain at $L_r/L$ = 0.75: "
         f"in flight its tips {flutter} the reduced velocity at which the paper's own tunnel saw "
         f"no flutter ({verdict_words(r.verdict('ext.central.flutter_in_flight'))}); the same "
-        f"wing with rigid tips {twin}, and flexibility's share of the gain is {flex:+.2f} %; "
+        f"wing with rigid tips {twin}, and flexibility's share of the gain is {flex:+.2f} % "
+        f"in the coupled model and {_pct(r.value('ext.central.flexibility_calibrated'))} % "
+        f"with the coefficients calibrated to the control; "
         f"the tunnel's largest deficit credited as pure drag saving buys "
         f"{_pct(r.value('ext.central.extension_top'))} %; seven drops per wing resolve "
         f"differences above {r.value('ext.central.resolution'):.1f} % if the quoted ±1° is one "
@@ -343,11 +361,14 @@ USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.r
             "ext.added_mass.control.beta", "ext.added_mass.control.range",
             "flight.tips075.gain", "span.significant_decrease", "ext.central.flutter_in_flight",
             "ext.central.flexibility_coupled", "ext.central.extension_top",
-            "ext.central.resolution", "ext.central.layout_alone")
+            "ext.central.resolution", "ext.central.layout_alone",
+            "ext.central.flexibility_calibrated")
 
 
-def _call(f, rows: Rows, fold_below: float | None):
-    return f(rows, fold_below) if f is buckling else f(rows)
+def _call(f, rows: Rows, fold_below: float | None, load_moved: list | None = None):
+    if f is buckling:
+        return f(rows, fold_below)
+    return f(rows, load_moved) if f is coupled_model else f(rows)
 
 
 def counts(score: pd.DataFrame) -> dict:
@@ -380,20 +401,34 @@ def counts_sentence(score: pd.DataFrame) -> str:
         f"own model misses too)" + (f"; and {tail}" if tail else "") + ".")
 
 
-def findings(score: pd.DataFrame, fold_below: float | None = None) -> list[Finding]:
+def findings(score: pd.DataFrame, fold_below: float | None = None,
+             load_moved: list | None = None) -> list[Finding]:
     """Every front-page finding, most important first, built from ``score`` (the output of
     ``claims.evaluate()``) and, for the buckling finding, ``fold_below``: the L_r/L below which
     a flexible base's hinge folds in flexwing's derived-terms variant
     (``studies.paper.fold_threshold(..., "derived")``), when given; the finding attributes it to
-    that variant."""
+    that variant; and, for the coupled model's finding, ``load_moved`` (:func:`moved_by_choice`
+    of ``claims.load_sensitivity()``), when given."""
     rows = Rows(score)
-    return [_call(f, rows, fold_below) for f in FINDINGS]
+    return [_call(f, rows, fold_below, load_moved) for f in FINDINGS]
 
 
-def markdown(score: pd.DataFrame, fold_below: float | None = None) -> str:
+def moved_by_choice(table: pd.DataFrame) -> list:
+    """The claim ids of a sensitivity table (``claims.load_sensitivity()``: a "claim" column,
+    then one column per choice, the first the scorecard's, cells "verdict (value)") whose
+    verdict differs from the first column's in some other column."""
+    verdicts = table.drop(columns="claim").apply(lambda col: col.str.split(" (", regex=False)
+                                                 .str[0])
+    first = verdicts.iloc[:, 0]
+    moved = (verdicts.iloc[:, 1:].ne(first, axis=0)).any(axis=1)
+    return [c for c, m in zip(table["claim"], moved, strict=True) if m]
+
+
+def markdown(score: pd.DataFrame, fold_below: float | None = None,
+             load_moved: list | None = None) -> str:
     """The findings as a numbered MyST list, each linked to the section that shows it."""
     out = []
-    for k, f in enumerate(findings(score, fold_below), 1):
+    for k, f in enumerate(findings(score, fold_below, load_moved), 1):
         out.append(f"{k}. {f.text} → {_link(f)}")
     return "\n".join(out)
 
@@ -432,6 +467,8 @@ GROUP_WORDS = {
     "extension": "flexwing's extensions",
     "peer": "published peer results",
 }
+#: The kinds that are the paper's own claims (the others are flexwing's and the peers').
+PAPER_GROUPS = PAPER_KINDS
 #: The verdicts a claim can have, in the order the counts and the figure show them.
 COUNTED = ("reproduced", "differs", "ambiguous reading", "not testable with this model",
            "outside the model's validity", "needs data", "error")
@@ -462,7 +499,9 @@ def verdict_counts(score: pd.DataFrame) -> pd.DataFrame:
     verdict (columns, the verdicts of :data:`COUNTED` that occur). With the registry's kinds
     the counts are :func:`flexwing.registry.claims.counts_by_kind` (a root discrepancy counted
     once); inputs, settings, definitions and calibrated numbers are not claims."""
-    if "kind" in score and set(score["kind"]) <= set(GROUP_WORDS):
+    claim_kinds = set(score.loc[score["role"] == "claim", "kind"]) if "kind" in score and \
+        "role" in score else set()
+    if claim_kinds and claim_kinds <= set(GROUP_WORDS):  # inputs and settings have no kind
         from flexwing.registry import claims
 
         by = claims.counts_by_kind(score)
@@ -479,19 +518,39 @@ def verdict_counts(score: pd.DataFrame) -> pd.DataFrame:
     return table.loc[:, [v for v in COUNTED if table[v].sum() > 0 or v in COUNTED[:2]]]
 
 
+#: Each verdict after a count of one.
+VERDICT_PHRASES_ONE = {"reproduced": "is reproduced", "differs": "differs",
+                       "ambiguous reading": "is an ambiguous reading of the text",
+                       "not testable with this model": "cannot be tested with this model",
+                       "outside the model's validity": "lies outside the model's validity",
+                       "needs data": "needs data the text does not give",
+                       "error": "could not be computed"}
+
+
+def _said(tot: pd.Series) -> str:
+    said = [f"{int(tot[v])} {(VERDICT_PHRASES_ONE if int(tot[v]) == 1 else VERDICT_PHRASES)[v]}"
+            for v in tot.index if tot[v]]
+    return ", ".join(said[:-1]) + (" and " if len(said) > 1 else "") + said[-1] if said else ""
+
+
 def verdicts_sentence(counts: pd.DataFrame) -> str:
-    """The counts in one sentence: the total by verdict, then each kind's reproduced out of
-    its claims."""
-    tot = counts.sum()
-    n = int(tot.sum())
-    said = [f"{int(tot[v])} {VERDICT_PHRASES[v]}" for v in counts.columns if tot[v]]
-    head = f"Of {n} claims flexwing tests, " + ", ".join(said[:-1]) + \
-        (" and " if len(said) > 1 else "") + said[-1]
+    """The counts in two sentences: the paper's own claims (kinds erratum, model, measurement)
+    by verdict and by kind, then, apart, flexwing's extensions and the peer results (claims
+    about flexwing's models and published peer models, not the paper's)."""
+    paper = counts.loc[[g for g in counts.index if g in PAPER_GROUPS]]
+    other = counts.loc[[g for g in counts.index if g not in PAPER_GROUPS]]
     parts = [f"{GROUP_WORDS[g]}: {int(row['differs'])} slips confirmed, "
              f"{int(row['reproduced'])} right, of {int(row.sum())}" if g == "erratum" else
              f"{GROUP_WORDS[g]}: {int(row['reproduced'])} of {int(row.sum())} reproduced"
-             for g, row in counts.iterrows()]
-    return head + " (by kind, " + "; ".join(parts) + ")."
+             for g, row in paper.iterrows()]
+    out = (f"Of the paper's {int(paper.values.sum())} claims that flexwing tests (a discrepancy "
+           f"that several rows restate counted once), {_said(paper.sum())} (by kind, "
+           + "; ".join(parts) + ").")
+    if len(other):
+        names = " and ".join(GROUP_WORDS[g] for g in other.index)
+        out += (f" Counted apart, not as the paper's: {int(other.values.sum())} claims about "
+                f"{names}, of which {_said(other.sum())}.")
+    return out
 
 
 #: Verdict colours of the counts figure (colour-blind safe, Okabe-Ito).
@@ -602,6 +661,20 @@ CHAPTERS: dict[str, Chapter] = {
         lambda r: ("Weak: the measured circulations are not in the text, and a quasi-steady "
                    "model has no tip vortex; flexwing tests the premises and a labelled model "
                    "extension, not the mechanism itself.")),
+    "central_claim": Chapter(
+        lambda r: (f"Wings with flexible tips at $L_r/L$ = 0.75 fly about "
+                   f"{_stated(r, 'flight.tips075.gain')} % farther than the rigid control; "
+                   f"the paper's model cannot explain it, and flutter weakening the tip "
+                   f"vortex is the candidate mechanism."),
+        lambda r: ("An extension of flexwing's own: beam theory with a 2-D added-mass estimate, "
+                   "the paper's own tunnel observations as the flutter anchor, a resolution "
+                   "estimate that rests on reading the quoted ±1° as one flight's scatter, and a "
+                   "rigid-tip twin flown in every model flexwing has, the calibrated one "
+                   f"included (where flexibility owns "
+                   f"{_pct(r.value('ext.central.flexibility_calibrated'))} % of range: "
+                   f"{_verdict_of(r, 'ext.central.flexibility_calibrated')} from the claimed "
+                   "gain). The models have no tip vortex, so they bound the mechanism; they "
+                   "do not test it.")),
     "coupled": Chapter(
         lambda r: ("Nothing directly: this chapter asks whether the paper's spanwise "
                    "statements survive when the articulated wing is made a consistent "
@@ -620,15 +693,17 @@ CHAPTERS: dict[str, Chapter] = {
 
 
 def chapter_findings(score: pd.DataFrame, chapter: str,
-                     fold_below: float | None = None) -> list[Finding]:
+                     fold_below: float | None = None,
+                     load_moved: list | None = None) -> list[Finding]:
     """The findings of ``chapter`` (front-page ones first, in their order)."""
     rows = Rows(score)
-    return [f for f in (_call(g, rows, fold_below) for g in FINDINGS + CHAPTER_ONLY)
+    return [f for f in (_call(g, rows, fold_below, load_moved) for g in FINDINGS + CHAPTER_ONLY)
             if f.chapter == chapter]
 
 
 def box_markdown(score: pd.DataFrame, chapter: str, counts: dict[str, int] | None = None,
-                 fold_below: float | None = None, evidence: str = "") -> str:
+                 fold_below: float | None = None, evidence: str = "",
+                 load_moved: list | None = None) -> str:
     """The body of a chapter's finding box (MyST): the paper's claim, what flexwing finds
     (its findings, each linked to its figure or table), the verdict counts of the chapter's
     claims (``counts``: verdict -> number) and how sure. ``evidence`` is appended (links)."""
@@ -637,7 +712,7 @@ def box_markdown(score: pd.DataFrame, chapter: str, counts: dict[str, int] | Non
                        f"{', '.join(CHAPTERS)}")
     spec, rows = CHAPTERS[chapter], Rows(score)
     found = [f"- {f.text} → {_link(f, where=False)}"
-             for f in chapter_findings(score, chapter, fold_below)]
+             for f in chapter_findings(score, chapter, fold_below, load_moved)]
     tally = ""
     if counts:
         n = sum(counts.values())

@@ -138,8 +138,8 @@ def _compared(u: str) -> str:
 
 
 def formula_words(row) -> str | None:
-    """For a formula check ("printed / derived"): what is compared, and at which state."""
-    if row["unit"] != "printed / derived":
+    """For a formula check ("derived / printed"): what is compared, and at which state."""
+    if row["unit"] != "derived / printed":
         return None
     comp = str(row.get("computed by", ""))
     if "panes." in comp:
@@ -148,7 +148,7 @@ def formula_words(row) -> str | None:
               f"rad/s, L_r/L = {st['lambda']:g}")
     else:
         at = " in the paper's symbols"
-    return f"printed expression over flexwing's derivation{at}; 1 when they agree"
+    return f"flexwing's derivation over the printed expression{at}; 1 when they agree"
 
 
 def explained_in() -> dict[str, str]:
@@ -288,13 +288,28 @@ def table_markdown(score: pd.DataFrame, roles=("claim",), see: bool = True,
     return "\n".join(lines)
 
 
+#: Column heads of the summary tables, short enough for the text column.
+SHORT_HEADS = {"section of the paper": "section", "ambiguous reading": "ambiguous",
+               "not testable with this model": "not testable",
+               "outside the model's validity": "outside validity"}
+
+
 def summary_markdown(score: pd.DataFrame) -> str:
+    """:func:`summary` as a MyST table body narrow enough for the text column: the claim
+    verdicts one column each, the other roles together in one column, "input / setting /
+    definition / calibrated"."""
     s = summary(score)
-    cols = list(s.columns)
+    roles = [r for r in OTHER_ROLES if r in s.columns]
+    verdicts = [c for c in s.columns if c not in roles]
+    cols = [SHORT_HEADS.get(c, c) for c in verdicts]
+    if roles:
+        cols.append("other rows: " + " / ".join(roles))
     lines = ["| " + " | ".join(cols) + " |", "|---|" + "---:|" * (len(cols) - 1)]
     for _, r in s.iterrows():
-        lines.append("| " + " | ".join(str(int(v)) if isinstance(v, (int, float)) else str(v)
-                                       for v in r) + " |")
+        cells = [str(int(r[c])) if isinstance(r[c], (int, float)) else str(r[c]) for c in verdicts]
+        if roles:
+            cells.append(" / ".join(str(int(r[c])) for c in roles))
+        lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -324,15 +339,17 @@ def kind_summary_markdown(score: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def roots_markdown(score: pd.DataFrame) -> str:
+def roots_markdown(score: pd.DataFrame, ids: bool = True) -> str:
     """The root discrepancies as a MyST table body: each with its lead row's verdict and the
-    rows that restate it (counted once)."""
+    rows that restate it (counted once); with ``ids`` False, only how many rows (the front
+    page's narrow table)."""
 
-    lines = ["| root discrepancy | kind | verdict | rows that restate it |", "|---|---|---|---|"]
+    last = "rows that restate it" if ids else "rows, counted once"
+    lines = [f"| root discrepancy | kind | verdict | {last} |", "|---|---|---|---|"]
     for r in counts_by_root(normalise(score)):
-        ids = ", ".join(f"`{i}`" for i in r["rows"])
+        rows = ", ".join(f"`{i}`" for i in r["rows"]) if ids else str(len(r["rows"]))
         lines.append(f"| {_cell(r['title'])} (*{r['id']}*) | {r['kind']} | "
-                     f"{r['verdict']} | {ids} |")
+                     f"{r['verdict']} | {rows} |")
     return "\n".join(lines)
 
 
