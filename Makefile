@@ -119,8 +119,11 @@ test-py: $(STAMP)
 
 # Opens every page of the built book in headless Chromium (Debian's package, installed here
 # when missing) with the network off, at 1400 px and at a phone's 390 px, and runs axe-core on
-# each (its findings, the phone's and the scorecard's fail only with BROWSER_CHECK_STRICT=1);
-# screenshots go to book/_build/screenshots.
+# each: any serious or critical accessibility finding, any phone-layout fault (clipped text,
+# an equation or caption past its box, a table cell broken letter by letter) and a scorecard
+# that does not filter, sort or fit fails (BROWSER_CHECK_STRICT=0 prints them as warnings);
+# screenshots go to book/_build/screenshots. (`make pdf` is not part of it yet: its check of
+# each page's text against its HTML still reports runs it cannot align, see issue #26.)
 test-browser: $(STAMP) $(AXE_JS)
 	@test -f book/_build/html/index.html || $(MAKE) book
 	@command -v chromium >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq chromium)

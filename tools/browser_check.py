@@ -13,7 +13,8 @@ Checks, for each page at a 1400 x 900 window:
 * accessibility: axe-core (the npm package, installed by ``make test-browser`` into
   book/_build/axe; another copy can be named by ``AXE_JS``) runs its WCAG 2.1 A/AA rules on the
   whole page, theme included; any violation of impact "serious" or "critical" fails, and the
-  counts by impact of every page go to SCREENSHOT_DIR/axe.json;
+  counts by impact of every page go to SCREENSHOT_DIR/axe.json (``BROWSER_CHECK_STRICT=0``
+  turns these, the phone's and the scorecard's failures into warnings);
 
 then every page again in a phone's window, 390 x 844 (:data:`PHONE`):
 
@@ -70,9 +71,9 @@ AXE_JS = Path(os.environ.get("AXE_JS", "book/_build/axe/node_modules/axe-core/ax
 AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
 #: impacts that fail the check
 AXE_FAIL = ("serious", "critical")
-#: The accessibility, phone and scorecard checks fail the run only with BROWSER_CHECK_STRICT=1;
-#: otherwise they are printed as WARN lines (they are new, and not yet green on every page).
-STRICT = os.environ.get("BROWSER_CHECK_STRICT", "0") == "1"
+#: The accessibility, phone and scorecard checks fail the run like every other check;
+#: BROWSER_CHECK_STRICT=0 prints them as WARN lines instead (to survey a page in progress).
+STRICT = os.environ.get("BROWSER_CHECK_STRICT", "1") != "0"
 #: a figure shown at less than this fraction of its pixel width fails
 MIN_FIGURE_SCALE = 0.75
 #: (page, CSS selector scrolled to the top of the window or None, screenshot name)
@@ -98,18 +99,9 @@ LAYOUT_JS = r"""(minScale) => {
     const id = t.id || (t.closest('[id]') && t.closest('[id]').id) || '';
     return (id ? '#' + id + ' ' : '') + (cap ? '"' + cap.innerText.trim().slice(0, 70) + '"' : '');
   };
-  // The scorecard's interactive table (DataTables, through itables) is a tool that scrolls
-  // sideways inside its own scroll box, with a scrollbar as the cue; it is exempt when that box
-  // exists. Every static table must fit its column.
-  const inScrollTool = (t) => {
-    const tool = t.closest('.dt-container, .dataTables_wrapper');
-    if (!tool) return false;
-    for (let el = t.parentElement; el && el !== tool.parentElement; el = el.parentElement)
-      if (['auto', 'scroll'].includes(getComputedStyle(el).overflowX)) return true;
-    return false;
-  };
+  // every table must fit its column, the scorecard's interactive one included (its extra
+  // columns are behind its More columns button)
   for (const t of article.querySelectorAll('table')) {
-    if (inScrollTool(t)) continue;
     const w = t.getBoundingClientRect().width;
     const box = t.parentElement;
     const scrolls = box && box.scrollWidth > box.clientWidth + 1 &&
@@ -180,14 +172,26 @@ PHONE_JS = r"""() => {
   }
   for (const td of article.querySelectorAll('td, th')) {
     if (td.closest('.dtsp-panesContainer')) continue;
-    const words = (td.innerText || '').trim().split(/\s+/).filter(Boolean).length;
+    // a line may end at a space, after a hyphen, slash or dash, or after a dot or underscore
+    // inside a dotted name (flexwing.present.figures); a cell with more lines than such pieces
+    // breaks inside them, letter by letter
+    const words = (td.innerText || '').trim()
+      .split(/\s+|(?<=[-\/\u2013\u2014_])(?=\S)|(?<=[A-Za-z0-9_]\.)(?=[A-Za-z_])/)
+      .filter(Boolean).length;
     if (!words || td.querySelector('mjx-container, img, svg')) continue;
     const range = document.createRange();
     range.selectNodeContents(td);
-    const tops = new Set(Array.from(range.getClientRects()).filter(r => r.width > 0)
-                                         .map(r => Math.round(r.top)));
-    if (tops.size > words + 1)
-      out.push(`table cell ${name(td)} breaks words: ${words} words on ${tops.size} lines`);
+    // lines: boxes that overlap vertically are one line (a code literal's padded box starts
+    // above the text beside it)
+    const rects = Array.from(range.getClientRects()).filter(r => r.width > 0)
+                       .sort((a, b) => a.top - b.top);
+    let lines = 0, bottom = -Infinity;
+    for (const r of rects) {
+      if (r.top >= bottom - 2) { lines++; bottom = r.bottom; }
+      else bottom = Math.max(bottom, r.bottom);
+    }
+    if (lines > words + 1)
+      out.push(`table cell ${name(td)} breaks words: ${words} pieces on ${lines} lines`);
   }
   return out;
 }"""

@@ -19,12 +19,14 @@ Checks (exit status 1 on any failure):
   loses letters there, so it fails.
 
 Usage: python tools/make_pdf.py [BUILD_DIR] [OUT_PDF]
+(``PAGES=intro,spanwise`` prints only those pages, for a quicker look.)
 """
 
 from __future__ import annotations
 
 import datetime
 import html
+import os
 import shutil
 import subprocess
 import sys
@@ -61,7 +63,9 @@ html, body { font-size: 10pt !important; }
   { display: block !important; min-width: 0 !important; }
 .bd-sidebar-secondary, .bd-toc, #pst-secondary-sidebar { display: none !important; }
 table { font-size: 7.5pt !important; width: 100% !important; table-layout: auto !important; }
-table td, table th { white-space: normal !important; overflow-wrap: anywhere !important;
+/* a cell breaks a word only when the word is wider than its whole column (break-word, not
+   anywhere: "anywhere" let the table squeeze headers to "reproduce|d", "settin|gs") */
+table td, table th { white-space: normal !important; overflow-wrap: break-word !important;
   padding: 2px 4px !important; }
 table a[href*="#equation-"], table .math, table mjx-container { white-space: nowrap !important; }
 .pst-scrollable-table-container, .table-wrapper { overflow: visible !important; }
@@ -105,27 +109,34 @@ OVERFLOW_JS = """() => {
 }"""
 
 #: The printed page's text, in runs that must reach the PDF's text layer unchanged: the text
-#: of paragraphs, list items, captions, headings and table cells, split at math and hidden
-#: elements (their text is typeset or not printed).
+#: of paragraphs, list items, captions, headings and table cells, split at math, badges and
+#: hidden elements (their text is typeset, placed apart by the text layer, or not printed);
+#: each run as [text, whether it is in a table].
 TEXT_JS = r"""() => {
   const col = document.querySelector('article.bd-article') || document.body;
   const runs = [];
   const skip = (el) => el.closest('mjx-container, .math, script, style, .headerlink, ' +
-                                  '[aria-hidden="true"], .dtsp-panesContainer, .dt-search') ||
+                                  '[aria-hidden="true"], .dtsp-panesContainer, .dt-search, ' +
+                                  '.sd-badge') ||
                        el.getClientRects().length === 0 ||
                        getComputedStyle(el).visibility === 'hidden';
   const blocks = col.querySelectorAll('p, li, figcaption, caption, h1, h2, h3, td, th, dt, dd');
   for (const b of blocks) {
     if (b.querySelector('p, li, td') || skip(b)) continue;
     let cur = '';
+    const cell = !!b.closest('table');
     const walk = (n) => {
       if (n.nodeType === 3) { cur += n.nodeValue; return; }
-      if (n.nodeType !== 1) return;
-      if (skip(n)) { runs.push(cur); cur = ''; return; }
+      if (n.nodeType !== 1 || n.nodeName === 'WBR') return;  // a break point, not a gap
+      if (skip(n)) { runs.push([cur, cell]); cur = ''; return; }
+      // a block or a line break inside the cell separates words ("agree." / "Main text")
+      const gap = n.nodeName === 'BR' || getComputedStyle(n).display !== 'inline' ? ' ' : '';
+      cur += gap;
       for (const c of n.childNodes) walk(c);
+      cur += gap;
     };
     walk(b);
-    runs.push(cur);
+    runs.push([cur, cell]);
   }
   return runs;
 }"""
@@ -145,18 +156,22 @@ def _words(text: str) -> list[str]:
     return [w for w in (letters(t) for t in text.split()) if w]
 
 
+#: a word may be printed broken over this many lines (a long code name at its dots)
+MAX_PIECES = 4
+
+
 def _match_from(words: list[str], toks: list[str], j: int, slack: int) -> bool:
     """``words`` in order in ``toks`` from ``toks[j]`` on, with at most ``slack`` other tokens
-    between them in all (typeset math, a neighbouring table cell) and a word broken across two
-    lines at a hyphen read as one."""
+    between them in all (typeset math, a neighbouring table cell) and a word broken across
+    lines (at a hyphen, or a code name at its dots: up to :data:`MAX_PIECES` lines) read as
+    one."""
     skipped = 0
     for w in words:
         while j < len(toks):
-            if toks[j] == w:
-                j += 1
-                break
-            if j + 1 < len(toks) and toks[j] + toks[j + 1] == w:
-                j += 2
+            n = next((k for k in range(1, MAX_PIECES + 1)
+                      if "".join(toks[j:j + k]) == w and j + k <= len(toks)), 0)
+            if n:
+                j += n
                 break
             j += 1
             skipped += 1
@@ -187,11 +202,39 @@ def lost_text(runs: list[str], pages: list[str]) -> list[tuple[str, int]]:
             continue
         slack = 2 * len(words) + 40
         starts = where.get(words[0], [])
-        if len(words[0]) > 1 and not starts:  # the first word may be the tail of a hyphen
-            starts = [j for j in range(len(toks) - 1) if toks[j] + toks[j + 1] == words[0]]
+        if len(words[0]) > 1 and not starts:  # the first word may be broken over lines
+            starts = [j for j in range(len(toks) - 1)
+                      if words[0].startswith(toks[j] + toks[j + 1])]
         if any(_match_from(words, toks, j, slack) for j in starts):
             continue
         lost.append((" ".join(run.split())[:90], page_of[starts[0]] if starts else 0))
+    return lost
+
+
+def lost_words(runs: list[str], pages: list[str]) -> list[tuple[str, int]]:
+    """The runs of a table's cells with a word that is nowhere in the PDF's text layer of
+    these pages, neither whole nor as pieces printed on consecutive lines. Cells are checked
+    word by word, not in order as :func:`lost_text` does: the text layer reads a table's row
+    across its cells line by line, interleaving them. A word cut at a margin is still caught
+    unless the same cut word happens to be printed elsewhere in the chapter."""
+    toks = [w for text in pages for w in _words(text)]
+    have = set(toks)
+    joined = {"".join(toks[j:j + k]) for k in range(2, MAX_PIECES + 1)
+              for j in range(len(toks) - k + 1)}
+
+    def found(w: str) -> bool:
+        return (w in have or w in joined
+                or any(w[:i] in have and w[i:] in have for i in range(1, len(w))))
+
+    lost = []
+    for run in runs:
+        words = _words(run)
+        if len("".join(words)) < MIN_RUN:
+            continue
+        if not all(found(w) for w in words):
+            first = next((k + 1 for k, text in enumerate(pages)
+                          if words[0] in _words(text)), 0)
+            lost.append((" ".join(run.split())[:90], first))
     return lost
 
 
@@ -344,7 +387,10 @@ def main(build=ROOT / "book" / "_build" / "html",
         context = browser.new_context(viewport={"width": 1100, "height": 1400})
         context.route("**/*", lambda r: r.continue_() if r.request.url.startswith(
             (base, "data:", "blob:")) else r.abort())
-        for name in toc_pages():
+        names = toc_pages()
+        if os.environ.get("PAGES"):  # a quicker check of some pages: PAGES=intro,spanwise
+            names = [n for n in names if n in os.environ["PAGES"].split(",")]
+        for name in names:
             if not (build / f"{name}.html").exists():
                 failures.append(f"{name}.html: in _toc.yml but not built")
                 continue
@@ -372,7 +418,9 @@ def main(build=ROOT / "book" / "_build" / "html",
             page.pdf(path=str(pdf), format="A4", print_background=True, margin=MARGIN)
             page.close()
             text = pdf_pages_text(pdf)
-            for run, at in lost_text(runs, text):
+            prose = [r for r, in_table in runs if not in_table]
+            cells = [r for r, in_table in runs if in_table]
+            for run, at in lost_text(prose, text) + lost_words(cells, text):
                 failures.append(f"{name}.html: text lost in print near its PDF page {at}: "
                                 f"{run!r}")
             parts.append((name, title, heads, pdf, len(PdfReader(pdf).pages), text))

@@ -34,6 +34,7 @@ from scipy.optimize import brentq
 
 from flexwing import studies
 from flexwing.base.cache import persistent
+from flexwing.derive import scaling
 from flexwing.flight import integration, metrics, release, simulate
 from flexwing.models import stiffness
 from flexwing.paper import designs, quoted
@@ -494,12 +495,12 @@ def measured_ranges_sensitivity() -> dict:
     return {f"{q} alone": measured_ranges_fraction(q) for q in ("beta", "V", "Omega")}
 
 
-def flapping_amplitude_min() -> float:
+def flapping_amplitude_min(model: str = "paper") -> float:
     """Smallest flapping amplitude at the tip (mm), (pane length) x sin(max abs(gamma)) over the
-    second half of the flight, over the flying Table 1 spanwise designs."""
+    second half of the flight, over the flying Table 1 spanwise designs, under ``model``."""
     out = []
     for fam in designs.SPANWISE:
-        df = studies.paper.spanwise_sweep(fam)
+        df = spanwise_sweep(fam, model)
         df = df[(df["status"] == "ok") & np.isclose(
             df["ratio"].to_numpy()[:, None], np.asarray(_spanwise_tested())[None, :]).any(1)]
         out += [1e3 * criteria.tip_displacement(a, _pane_length(fam, r))
@@ -507,18 +508,33 @@ def flapping_amplitude_min() -> float:
     return min(out) if out else math.nan
 
 
-def widest_beta_excess() -> float:
+def widest_beta_excess(model: str = "paper") -> float:
     """The smaller, over the two spanwise families, of beta(most flexible flying design) -
-    beta(control) (deg); > 0: the widest flexible wings descend more steeply."""
-    ctrl = studies.paper.spanwise_sweep("flexible_tips")
+    beta(control) (deg), under ``model``; > 0: the widest flexible wings descend more
+    steeply."""
+    ctrl = spanwise_sweep("flexible_tips", model)
     b_ctrl = float(ctrl.loc[np.isclose(ctrl["ratio"], 1.0), "beta_flight"].iloc[0])
     out = []
     for fam in designs.SPANWISE:
-        df = studies.paper.spanwise_sweep(fam)
+        df = spanwise_sweep(fam, model)
         df = df[(df["status"] == "ok") & (df["ratio"] < 1) & df["beta_flight"].notna()
                 & criteria.built(df["ratio"])]
         out.append(float(df.loc[df["ratio"].idxmin(), "beta_flight"]) - b_ctrl)
     return min(out)
+
+
+def max_simulated_buckling(model: str = "paper") -> float:
+    """(F_c/F_e)^(1/4) with each flying spanwise design's own peak simulated tumbling rate,
+    maximised over the grid, under ``model`` (``studies.paper.max_simulated_buckling_number``
+    for the paper's model, the same loop)."""
+    expr = scaling.buckling_number()
+    best = 0.0
+    for fam in designs.SPANWISE:
+        df = spanwise_sweep(fam, model)
+        for _, r in df[(df["status"] == "ok") & (df["ratio"] < 1)].iterrows():
+            w = designs.Wing(fam, r["ratio"])
+            best = max(best, scaling.evaluate(expr, Omega=r["Omega_peak"], ell=w.L_hat))
+    return best
 
 
 def best_range_ratio(families=designs.SPANWISE, model: str = "paper") -> float:
