@@ -911,7 +911,9 @@ def spanwise_performance(sweeps_by_family, *variants, labels=PERFORMANCE_LABELS,
     a1.set_ylabel("range x (m)")
     a2.set_xlabel(r"flexion ratio $L_r/L$")
     a2.set_ylabel("descent angle β, flight average (deg)")
-    return legend_below(fig, [a1, a2], ncol=2)
+    # one column when the models' labels run long (the variants and the band): two would make
+    # the legend wider than the axes, and the page would shrink the whole figure to fit it
+    return legend_below(fig, [a1, a2], ncol=1 if variants or band is not None else 2)
 
 
 def hinge_frequency_figure(sweeps_by_family):
