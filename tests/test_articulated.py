@@ -107,14 +107,7 @@ def test_the_printed_inertial_moment_breaks_the_mirror_symmetry():
 
 
 def test_mirror_symmetry_of_flexible_flight():
-    w = designs.flexible_tips(0.3)
-    p = articulated.params(w, hinge_terms="derived")
-    y0 = articulated.initial_state(w.paper)
-    y0m = list(y0)
-    y0m[4] = -math.pi / 2 - w.paper.release.epsilon
-    H = release.release_height()
-    _, Y1, _ = integration.integrate(articulated.rhs, y0, p, H=H, atol=np.array(articulated.ATOL))
-    _, Y2, _ = integration.integrate(articulated.rhs, y0m, p, H=H, atol=np.array(articulated.ATOL))
+    Y1, Y2 = _mirror_flights("derived")
     n = min(len(Y1), len(Y2)) - 1
     assert np.allclose(Y1[:n, 0], -Y2[:n, 0], atol=1e-5)
     # the mirror flips the body normal (theta -> -pi - theta), so gamma -> -gamma and the lab

@@ -34,7 +34,6 @@ from scipy.optimize import brentq
 
 from flexwing import studies
 from flexwing.base.cache import persistent
-from flexwing.derive import scaling
 from flexwing.flight import integration, metrics, release, simulate
 from flexwing.models import stiffness
 from flexwing.paper import designs, quoted
@@ -525,16 +524,9 @@ def widest_beta_excess(model: str = "paper") -> float:
 
 def max_simulated_buckling(model: str = "paper") -> float:
     """(F_c/F_e)^(1/4) with each flying spanwise design's own peak simulated tumbling rate,
-    maximised over the grid, under ``model`` (``studies.paper.max_simulated_buckling_number``
-    for the paper's model, the same loop)."""
-    expr = scaling.buckling_number()
-    best = 0.0
-    for fam in designs.SPANWISE:
-        df = spanwise_sweep(fam, model)
-        for _, r in df[(df["status"] == "ok") & (df["ratio"] < 1)].iterrows():
-            w = designs.Wing(fam, r["ratio"])
-            best = max(best, scaling.evaluate(expr, Omega=r["Omega_peak"], ell=w.L_hat))
-    return best
+    maximised over the grid, under ``model`` (``studies.paper.max_buckling_over``)."""
+    return studies.paper.max_buckling_over({fam: spanwise_sweep(fam, model)
+                                            for fam in designs.SPANWISE})
 
 
 def best_range_ratio(families=designs.SPANWISE, model: str = "paper") -> float:

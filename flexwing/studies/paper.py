@@ -238,10 +238,15 @@ def folded_fraction(family: str, hinge_terms: str = articulated.PAPER_MODEL) -> 
 
 def max_simulated_buckling_number(hinge_terms: str = articulated.PAPER_MODEL) -> float:
     """(F_c/F_e)^(1/4) with each design's own peak simulated tumbling rate, maximised."""
+    return max_buckling_over({fam: spanwise_sweep(fam, hinge_terms) for fam in designs.SPANWISE})
+
+
+def max_buckling_over(sweeps: dict) -> float:
+    """(F_c/F_e)^(1/4) with each flying design's own peak tumbling rate, maximised over the
+    spanwise ``sweeps`` ({family: sweep table} of any model)."""
     expr = scaling.buckling_number()
     best = 0.0
-    for fam in designs.SPANWISE:
-        df = spanwise_sweep(fam, hinge_terms)
+    for fam, df in sweeps.items():
         for _, r in df[(df["status"] == "ok") & (df["ratio"] < 1)].iterrows():
             w = designs.Wing(fam, r["ratio"])
             best = max(best, scaling.evaluate(expr, Omega=r["Omega_peak"], ell=w.L_hat))
