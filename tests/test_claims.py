@@ -365,6 +365,60 @@ def test_threshold_scaling():
     assert order.interval(0.5) == pytest.approx((1 / 2, 2))
 
 
+def test_one_sided_range_scales_its_bound_not_the_midpoint():
+    """A range whose question is one-sided halves and doubles the bound itself (from ref 0),
+    the other end held; about the midpoint, doubling 2-30 mm would admit 0.1 mm."""
+    two = claims.Claim(id="r", section="s", quote="q", unit="mm", form="range", low=2, high=30)
+    one = claims.Claim(id="r", section="s", quote="q", unit="mm", form="range", low=2, high=30,
+                       side="low", threshold_source="flexwing: one-sided")
+    assert two.holds(0.1, 2.0)  # the midpoint rule's odd answer
+    assert one.interval(0.5) == pytest.approx((1, 30)) and one.interval(2.0) == (4, 30)
+    assert not any(one.holds(0.1, s) for s in (0.5, 1.0, 2.0))
+    assert one.holds(1.5, 0.5) and not one.holds(1.5)
+    high = claims.Claim(id="h", section="s", quote="q", unit="mm", form="range", low=2,
+                        high=30, side="high", threshold_source="flexwing: one-sided")
+    assert high.interval(0.5) == (2, 15) and high.interval(2.0) == (2, 60)
+    assert "one-sided: >= 2 (halved 1, doubled 4)" in one.threshold()
+    for c in claims.load():
+        if c.side:
+            assert c.form == "range" and c.threshold_source, c.id
+    with pytest.raises(ValueError, match="side needs threshold_source"):
+        claims._check(claims.Claim(id="b", section="s", quote="q", unit="1", form="range",
+                                   low=1, high=2, side="low", kind="model"))
+
+
+def test_a_tie_is_a_stated_physical_insignificance_and_is_not_scaled():
+    c = claims.Claim(id="t", section="s", quote="q", unit="ratio", value=10,
+                     hedge="nearly_order", tie="SAME_INERTIA")
+    bare = claims.Claim(id="t", section="s", quote="q", unit="ratio", value=10,
+                        hedge="nearly_order")
+    assert not bare.holds(5.0) and c.holds(5.0)  # 0.24 % short of 10^0.7: a tie
+    assert not c.holds(5.0 * (1 - 2 * criteria.SAME_INERTIA))
+    assert not c.holds(5.0, 0.5)  # the halved threshold (a ratio above 7.1) is not tied
+    mass = claims.get("design.mass")  # the insignificance is the paper's mass tolerance
+    assert criteria.SAME_INERTIA == pytest.approx(
+        (mass.high - mass.low) / (mass.high + mass.low))
+    with pytest.raises(ValueError, match="tie"):
+        claims._check(claims.Claim(id="b", section="s", quote="q", unit="1", value=1,
+                                   tie="NO_SUCH", kind="model"))
+
+
+def test_I_order_rests_on_the_built_range():
+    """design.I_order is judged at the narrowest strip of the built range (where the closed
+    form (7 - 6w + 2w^2)/(1 + 2w^2) of a three-sheet chordwise wing gives 5), not at the grid's
+    extreme, which appears only in its sensitivity."""
+    from flexwing.studies import paper
+
+    for w in (0.1, 0.25, 0.5, 1.0):
+        assert paper.chordwise_I_range(w) == pytest.approx((7 - 6 * w + 2 * w * w)
+                                                           / (1 + 2 * w * w))
+    c = claims.get("design.I_order")
+    assert claims.compute(c) == pytest.approx(paper.chordwise_I_range(criteria.BUILT_RANGE[0]))
+    sens = claims.sensitivity(c)
+    assert all("not built" in k or "built range" in k or "limit" in k for k in sens)
+    assert c.tie == "SAME_INERTIA" and c.threshold_source.startswith("flexwing: ")
+
+
 def test_new_verdicts_are_computed():
     """Ambiguous reading, not testable with this model, outside the model's validity."""
     c = claims.Claim(id="x", section="s", quote="q", unit="1", value=2.0, printed="2.0",

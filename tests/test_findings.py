@@ -190,12 +190,35 @@ def test_the_thesis_and_the_boxes_read_the_paper_numbers_from_the_rows():
     assert "15 % farther" in findings.thesis(df) and "1.15 m against 1 m" in findings.thesis(df)
     df.loc[df["id"] == "flight.tips075.gain", "paper"] = "≈ 12"
     assert "12 % farther" in findings.thesis(df)
+    counts = {"by_kind": {"model": {"reproduced": 2, "differs": 1},
+                          "erratum": {"differs": 1}}, "claims": 4, "restatements": 1}
     for chapter in findings.CHAPTERS:
-        box = findings.box_markdown(fixture(), chapter, {"reproduced": 2, "differs": 1})
+        box = findings.box_markdown(fixture(), chapter, counts)
         assert box.startswith("**The paper claims.**") and "**How sure.**" in box
-        assert "Of the 3 claims this chapter tests, 2 are reproduced, 1 differ" in box
+        assert ("Of the 4 claims this chapter tests (1 row restating a root discrepancy "
+                "counted with its root), by kind: checks of the paper's text for slips (1): "
+                "1 differs; the paper's model and derivations (3): 2 are reproduced and "
+                "1 differs.") in box
     with pytest.raises(KeyError, match="no finding box"):
         findings.box_markdown(fixture(), "no_such_chapter")
+
+
+def test_chapter_counts_fold_a_root_and_split_by_kind():
+    """A chapter's counts: by kind, the rows of one root counted once with the lead's verdict
+    (the first row's when the lead is not in the chapter)."""
+    root = next(iter(claims.roots().values()))
+    other = next(c.id for c in claims.load() if c.root == root.id and c.id != root.lead)
+    df = pd.DataFrame({"id": [root.lead, other, "x.a", "x.b"], "role": ["claim"] * 4,
+                       "kind": ["measurement", "measurement", "model", "erratum"],
+                       "root": [root.id, root.id, "", ""],
+                       "verdict": ["differs", "reproduced", "reproduced", "differs"]})
+    c = claims.chapter_counts(df)
+    assert c["claims"] == 3 and c["restatements"] == 1
+    assert c["by_kind"]["measurement"] == {"differs": 1}
+    c = claims.chapter_counts(df.iloc[1:])  # the lead is elsewhere: the first row stands
+    assert c["by_kind"]["measurement"] == {"reproduced": 1} and c["restatements"] == 0
+    c = claims.chapter_counts(df.iloc[[0, 1, 0]].assign(id=[root.lead, other, "dup"]))
+    assert c["claims"] == 1 and c["restatements"] == 2
 
 
 def test_counts_by_kind_count_only_claims_each_row_once():

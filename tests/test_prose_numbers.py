@@ -172,11 +172,16 @@ def test_designs_prose_matches_table_1(monkeypatch):
     row = tips[ratio[tips.index] == f"{g['lam_min_span']:g}"]
     assert g["h_r_max"] == pytest.approx(float(row["h_r (mm)"].iloc[0]))
     assert g["h_r_max"] == pytest.approx(t["h_r (mm)"].max())  # the thickest region
-    wr = f"{g['wr_min_table']:g}"
-    I_e = t[(t["family"] == fam["thick_edges"]) & (ratio == wr)]
-    I_m = t[(t["family"] == fam["thick_middle"]) & (ratio == wr)]
-    assert g["I_range_table"] == pytest.approx(float(I_e["I/(ρLW⁴)"].iloc[0])
-                                               / float(I_m["I/(ρLW⁴)"].iloc[0]))
+    def contrast(w):  # the prose's closed form of I(thick edges) / I(thick middle)
+        return (7 - 6 * w + 2 * w * w) / (1 + 2 * w * w)
+
+    for w in designs.TABLE1_CHORDWISE_RATIOS:  # the printed form against Table 1's columns
+        I_e = t[(t["family"] == fam["thick_edges"]) & (ratio == f"{w:g}")]
+        I_m = t[(t["family"] == fam["thick_middle"]) & (ratio == f"{w:g}")]
+        assert float(I_e["I/(ρLW⁴)"].iloc[0]) / float(I_m["I/(ρLW⁴)"].iloc[0]) == \
+            pytest.approx(contrast(w), rel=2e-3)  # the table prints 3 digits
+    assert g["I_range_built"] == pytest.approx(contrast(g["wr_built"]))
+    assert g["I_limit"] == pytest.approx(7)
     ones = t[(ratio == "1") | (ratio == "—")]
     assert len(ones) == 5
     assert ones["Cy"].to_numpy() == pytest.approx([g["Cy_control"]] * 5)

@@ -220,8 +220,7 @@ def finding_box(chapter: str):
 
     score = claims.evaluate()
     mine, tables = chapter_claims(chapter, score)
-    counts = {v: int((mine["verdict"] == v).sum()) for v in findings.COUNTED}
-    counts = {k: v for k, v in counts.items() if v}
+    counts = claims.chapter_counts(mine) if len(mine) else None
     links = [f"{{numref}}`Table %s <{lab}>`" for lab in tables]
     links.append("every row with its quote in {doc}`scorecard`")
     fold = None

@@ -533,6 +533,12 @@ def _said(tot: pd.Series) -> str:
     return ", ".join(said[:-1]) + (" and " if len(said) > 1 else "") + said[-1] if said else ""
 
 
+def verdict_phrase(counts: dict) -> str:
+    """The verdicts of ``counts`` ({verdict: n}, as :func:`counts`) in words: "58 are
+    reproduced, 30 differ and 1 is an ambiguous reading of the text"."""
+    return _said(pd.Series({v: int(counts.get(v, 0)) for v in COUNTED}))
+
+
 def verdicts_sentence(counts: pd.DataFrame) -> str:
     """The counts in two sentences: the paper's own claims (kinds erratum, model, measurement)
     by verdict and by kind, then, apart, flexwing's extensions and the peer results (claims
@@ -701,26 +707,39 @@ def chapter_findings(score: pd.DataFrame, chapter: str,
             if f.chapter == chapter]
 
 
-def box_markdown(score: pd.DataFrame, chapter: str, counts: dict[str, int] | None = None,
+def tally_sentence(counts: dict) -> str:
+    """A chapter's verdict counts in one sentence, by kind of claim, a root discrepancy that
+    several of its rows restate counted once. ``counts`` is
+    :func:`flexwing.registry.claims.chapter_counts` ({"by_kind": {kind: {verdict: n}},
+    "claims": n, "restatements": k})."""
+    by = counts["by_kind"]
+    parts = []
+    for kind, words in GROUP_WORDS.items():
+        if not by.get(kind):
+            continue
+        tot = pd.Series({v: by[kind].get(v, 0) for v in COUNTED})
+        parts.append(f"{words} ({int(tot.sum())}): {_said(tot)}")
+    n, k = counts["claims"], counts.get("restatements", 0)
+    folded = (f" ({k} {'row' if k == 1 else 'rows'} restating a root discrepancy counted "
+              f"with {'its' if k == 1 else 'their'} root)" if k else "")
+    return (f"Of the {n} {'claim' if n == 1 else 'claims'} this chapter tests{folded}, by "
+            f"kind: " + "; ".join(parts) + ".")
+
+
+def box_markdown(score: pd.DataFrame, chapter: str, counts: dict | None = None,
                  fold_below: float | None = None, evidence: str = "",
                  load_moved: list | None = None) -> str:
     """The body of a chapter's finding box (MyST): the paper's claim, what flexwing finds
     (its findings, each linked to its figure or table), the verdict counts of the chapter's
-    claims (``counts``: verdict -> number) and how sure. ``evidence`` is appended (links)."""
+    claims by kind (``counts``: :func:`flexwing.registry.claims.chapter_counts`, see
+    :func:`tally_sentence`) and how sure. ``evidence`` is appended (links)."""
     if chapter not in CHAPTERS:
         raise KeyError(f"no finding box for chapter {chapter!r}; chapters with one: "
                        f"{', '.join(CHAPTERS)}")
     spec, rows = CHAPTERS[chapter], Rows(score)
     found = [f"- {f.text} → {_link(f, where=False)}"
              for f in chapter_findings(score, chapter, fold_below, load_moved)]
-    tally = ""
-    if counts:
-        n = sum(counts.values())
-        tally = (f"Of the {n} claims this chapter tests, {counts.get('reproduced', 0)} "
-                 f"{'is' if counts.get('reproduced', 0) == 1 else 'are'} reproduced, "
-                 f"{counts.get('differs', 0)} differ"
-                 + (f", {counts['needs data']} need data" if counts.get("needs data") else "")
-                 + ".")
+    tally = tally_sentence(counts) if counts else ""
     lines = [f"**The paper claims.** {spec.claims(rows)}",
              "**flexwing finds.** " + (tally or "") + ("\n\n" + "\n".join(found) if found
                                                        else "")]

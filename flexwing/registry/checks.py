@@ -246,9 +246,14 @@ def cauchy_contrast() -> float:
 
 # ------------------------------------------------------------------ chordwise statements
 def chordwise_I_range_sensitivity() -> dict:
-    """I(thick edges)/I(thick middle) against the smallest W_r/W tested (the text gives none)."""
-    out = {f"smallest W_r/W = {r:g}": studies.paper.chordwise_I_range(r)
-           for r in (0.05, 0.1, 0.2, 0.4)}
+    """I(thick edges)/I(thick middle) against the smallest W_r/W tested (the text gives none):
+    flexwing's smallest tabulated ratio inside the built range, then the grid's designs below
+    it (not built, sensitivity only) and the limit of a vanishing strip."""
+    table = min(r for r in designs.TABLE1_CHORDWISE_RATIOS if criteria.built(r))
+    out = {f"smallest W_r/W = {table:g} (flexwing's Table 1 inside the built range)":
+           studies.paper.chordwise_I_range(table)}
+    out.update({f"smallest W_r/W = {r:g} (grid, not built)": studies.paper.chordwise_I_range(r)
+                for r in (0.2, 0.1, 0.05)})
     out["limit W_r/W -> 0"] = studies.paper.chordwise_I_range(1e-6)
     return out
 
@@ -524,9 +529,32 @@ def widest_beta_excess(model: str = "paper") -> float:
 
 def max_simulated_buckling(model: str = "paper") -> float:
     """(F_c/F_e)^(1/4) with each flying spanwise design's own peak simulated tumbling rate,
-    maximised over the grid, under ``model`` (``studies.paper.max_buckling_over``)."""
-    return studies.paper.max_buckling_over({fam: spanwise_sweep(fam, model)
-                                            for fam in designs.SPANWISE})
+    maximised over the designs of the built range (``criteria.built``; the whole grid inside
+    ``criteria.whole_grid``), under ``model`` (``studies.paper.max_buckling_over``)."""
+    sweeps = {}
+    for fam in designs.SPANWISE:
+        df = spanwise_sweep(fam, model)
+        sweeps[fam] = df[criteria.built(df["ratio"])]
+    return studies.paper.max_buckling_over(sweeps)
+
+
+def best_tip_gain(model: str = "paper") -> float:
+    """The largest range gain (%) of a tip-flexible design of the built range (L_r/L < 1)
+    over the control, under ``model``: the paper's "showing up to 15% improvement" read as
+    the largest gain measured (``flight.improvement``)."""
+    return 100 * (best_range_ratio(("flexible_tips",), model) - 1)
+
+
+def optimum_ratio(family: str = "flexible_tips", model: str = "paper") -> float:
+    """L_r/L of the longest flight of ``family`` over the built range, the rigid control
+    (L_r/L = 1) included. Designs whose range is within ``criteria.SAME_RANGE`` of the
+    longest are the same flight at the paper's precision; of those, the stiffest is the
+    optimum (a flexible wing that flies no farther than a stiffer one at that precision shows
+    no gain from its flexibility)."""
+    r, g = range_ratios(family, model)
+    r, g = np.append(r, 1.0), np.append(g, 1.0)
+    tied = g >= g.max() - criteria.SAME_RANGE  # ranges are in units of the control's
+    return float(r[tied].max())
 
 
 def best_range_ratio(families=designs.SPANWISE, model: str = "paper") -> float:
@@ -699,11 +727,13 @@ def horizontal_deceleration_spread() -> dict:
 
 
 def on_whole_grid(expr: str) -> dict:
-    """{"whole grid (down to 0.05)": value} of a registry expression evaluated with every design
-    of flexwing's grid, the built range's sensitivity (criteria.whole_grid). ``expr`` calls
-    this module's functions, as ``checks.name(...)``."""
+    """{"whole grid (below the built range too)": value} of a registry expression evaluated
+    with every design of flexwing's grid (L_r/L down to 0.025, W_r/W down to 0.05), the built
+    range's sensitivity (criteria.whole_grid). ``expr`` calls this module's functions, as
+    ``checks.name(...)``."""
     with criteria.whole_grid():
-        return {"whole grid (down to 0.05)": float(eval(expr, {"checks": sys.modules[__name__]}))}  # noqa: S307
+        value = float(eval(expr, {"checks": sys.modules[__name__]}))  # noqa: S307
+    return {"whole grid (below the built range too)": value}
 
 
 # ------------------------------------------------------------ numbers of the paper's studies

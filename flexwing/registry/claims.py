@@ -21,6 +21,15 @@ The rows live in ``data/claims.toml``, one ``[[claim]]`` table each::
     tol, rtol  an override of that rule (absolute, relative); needs ``tol_reason``
     ref        for a bound (form upper/lower): the neutral value the bound is measured from
                (default 0; 1 for a ratio to the control); the threshold is |value - ref|
+    side       for a range whose question is one-sided: "low" (the claim is that the value
+               reaches the range's lower end) or "high" (that it stays below the upper end).
+               That end is the threshold, halved and doubled as a bound (its distance from
+               ``ref``, default 0), the other end held; a two-sided range (default) halves
+               and doubles its half-width about its midpoint. Needs ``threshold_source``
+               saying why the question is one-sided
+    tie        optional: the name of a physical insignificance of ``criteria.TIES`` (relative):
+               a value short of the interval by less than that fraction of the edge it misses
+               is a tie and satisfies the row (the tie is not scaled with the threshold)
     threshold_source  where the threshold comes from: "paper: '<quote>'" (the paper states it)
                or "flexwing: <reason>" (flexwing's choice). Rows whose threshold is the
                paper's printed digits, its stated range or an equation get it from the rule.
@@ -73,11 +82,13 @@ The paper's wording sets the tolerance (``hedge``)::
                       (43 -> +-0.5; 0.16 -> +-0.005).
     about             "~", "≈", "≃", "about", "approximately": +-10 % of the value.
     order             "of the order of": within a factor 3 either way.
-    nearly_order      "nearly (one) an order of magnitude": a ratio between 10^0.7 = 5.0 and 11
-                      (ten, plus the 10 % of about).
+    nearly_order      "nearly (one) an order of magnitude": a ratio between 10^0.7 = 5.01 and
+                      11 (ten, plus the 10 % of about).
     exact             an equation, a formula or an integer count: relative 1e-9.
     bound             "below", "above", "less than", "up to": the stated bound itself, no margin
-                      (kinds upper/lower).
+                      (kinds upper/lower). Where "up to" reports the largest value observed
+                      ("showing up to 15% improvement") the row reads it as that value
+                      (``flight.improvement`` says why).
 
 A stated range ("25-50 rad/s", "43 ± 1°") is its own tolerance: the value must lie inside.
 
@@ -156,7 +167,7 @@ RULE = {
     "printed": "half a unit of the last printed digit",
     "about": f"±{ABOUT:.0%} ('≈', 'about')",
     "order": f"within a factor {ORDER:g} ('of the order of')",
-    "nearly_order": (f"a ratio between {NEARLY_ORDER[0]:.1f} and {NEARLY_ORDER[1]:g} "
+    "nearly_order": (f"a ratio between {NEARLY_ORDER[0]:.2f} and {NEARLY_ORDER[1]:g} "
                      "('nearly an order of magnitude')"),
     "exact": f"relative {EXACT:g} (an equation, formula or count)",
     "bound": "the stated bound, no margin ('below', 'above', 'up to')",
@@ -224,6 +235,8 @@ class Claim:
     rtol: float | None = None
     tol_reason: str = ""
     ref: float | None = None
+    side: str = ""
+    tie: str = ""
     threshold_source: str = ""
     compare: str | None = None
     measure: str | None = None
@@ -307,6 +320,11 @@ class Claim:
         multiplies the threshold: the half-width of a tolerance or range, the distance of a
         bound from its ``ref``, the factor of 'of the order of', the margins of 'nearly'."""
         if self.form == "range":
+            ref = 0.0 if self.ref is None else self.ref
+            if self.side == "low":
+                return ref + scale * (self.low - ref), self.high
+            if self.side == "high":
+                return self.low, ref + scale * (self.high - ref)
             mid, half = 0.5 * (self.low + self.high), 0.5 * (self.high - self.low)
             return mid - scale * half, mid + scale * half
         if self.form == "upper":
@@ -330,6 +348,12 @@ class Claim:
         if self.role == "setting":
             return ""
         if self.form == "range":
+            if self.side:
+                end = self.low if self.side == "low" else self.high
+                op = ">=" if self.side == "low" else "<="
+                return (f"inside {self.low:g}-{self.high:g}{u}, one-sided: {op} {end:g} "
+                        f"(halved {self.interval(0.5)[0 if self.side == 'low' else 1]:g}, "
+                        f"doubled {self.interval(2.0)[0 if self.side == 'low' else 1]:g})")
             return f"inside {self.low:g}-{self.high:g}{u}"
         if self.form in ("upper", "lower"):
             op = "<" if self.form == "upper" else ">"
@@ -341,10 +365,15 @@ class Claim:
             return f"within a factor {ORDER:g}"
         if self.tol is None and self.rtol is None and self.rule == "nearly_order":
             lo, hi = NEARLY_ORDER
-            return f"ratio {lo:.2g}-{hi:g}"
+            return f"ratio {lo:.4g}-{hi:g}" + self._tie_text()
         if self.rule == "exact" and self.tol is None and self.rtol is None:
             return f"relative {EXACT:g}"
         return f"±{self.tolerance():.3g}{u}"
+
+    def _tie_text(self) -> str:
+        if not self.tie:
+            return ""
+        return f"; a value within {criteria.TIES[self.tie]:.1%} of an edge is a tie ({self.tie})"
 
     def threshold_origin(self) -> str:
         """Where the threshold comes from: ``threshold_source``, or the tolerance rule's own
@@ -359,10 +388,13 @@ class Claim:
             "range": "paper: the stated range",
             "printed": "paper: its printed digits (half a unit of the last one)",
             "exact": "flexwing: an equation or count holds to rounding (relative 1e-9)",
-            "about": "flexwing: the tolerance rule reads the paper's '≈'/'about' as ±10 %",
-            "order": "flexwing: the tolerance rule reads 'of the order of' as a factor 3",
+            "about": "flexwing: the tolerance rule reads the paper's '≈'/'about' as ±10 %, "
+                     "one convention for every '≈' of the paper, not a margin set row by row",
+            "order": "flexwing: the tolerance rule reads 'of the order of' as a factor 3 "
+                     "(about √10: half a decade either way, the rounding of an order of "
+                     "magnitude)",
             "nearly_order": "flexwing: the tolerance rule reads 'nearly an order of "
-                            "magnitude' as a ratio 5.0-11",
+                            "magnitude' as a ratio 10^0.7 = 5.01 to 11",
         }.get(self.rule, "")
 
     def tolerance_text(self) -> str:
@@ -374,6 +406,9 @@ class Claim:
 
     def holds(self, value: float, scale: float = 1.0) -> bool:
         lo, hi = self.interval(scale)
+        if self.tie:  # a physical insignificance: a value that short of an edge is a tie
+            t = criteria.TIES[self.tie]
+            lo, hi = lo - t * abs(lo), hi + t * abs(hi)
         if isinstance(value, formatting.Estimate):  # its printed interval against the claim's
             e_lo, e_hi = value.interval()
             return e_hi >= lo and e_lo <= hi
@@ -434,6 +469,15 @@ def _check(c: Claim, roots: dict | None = None) -> None:
     if c.requires:
         if c.requires not in criteria.MECHANISMS:
             bad(f"requires = {c.requires!r} is not one of {tuple(criteria.MECHANISMS)}")
+    if c.side:
+        if c.side not in ("low", "high"):
+            bad(f"side = {c.side!r} is not 'low' or 'high'")
+        if c.form != "range":
+            bad(f"side is for a range (form 'range'), not form {c.form!r}")
+        if not c.threshold_source:
+            bad("side needs threshold_source: why the question is one-sided")
+    if c.tie and c.tie not in criteria.TIES:
+        bad(f"tie = {c.tie!r} is not one of {tuple(criteria.TIES)}")
     if c.root and roots is not None and c.root not in roots:
         bad(f"root = {c.root!r} is not a [[root]] of the registry ({tuple(roots)})")
 
@@ -777,6 +821,33 @@ def counts_by_kind(df: pd.DataFrame | None = None) -> dict:
     out["measurement_missed_by_paper_model"] = int(
         ((meas["verdict"] == "differs") & (meas["paper's model"] == "misses")).sum())
     return out
+
+
+def chapter_counts(df: pd.DataFrame) -> dict:
+    """The counts of a part of the scorecard (a chapter's rows): {"by_kind": {kind: {verdict:
+    n}}, "claims": n, "restatements": k}. The claim rows of ``df`` that restate one root
+    discrepancy count once (with the root's lead's verdict when the lead is among them, else
+    the first's); "restatements" is how many rows that folds."""
+    cl = df[df["role"] == "claim"].reset_index(drop=True)
+    root = cl["root"] if "root" in cl else pd.Series("", index=cl.index)
+    leads = {r.lead for r in roots().values()}
+    keep, seen = [], set()
+    for i, rid in zip(cl.index, root, strict=True):
+        if not rid:
+            keep.append(i)
+            continue
+        if rid in seen:
+            continue
+        rows = cl[root == rid]
+        lead = rows[rows["id"].isin(leads)]
+        keep.append((lead if len(lead) else rows).index[0])
+        seen.add(rid)
+    once = cl.loc[keep]
+    by = {}
+    for k, v in zip(once["kind"], once["verdict"], strict=True):
+        by.setdefault(k, {}).setdefault(v, 0)
+        by[k][v] += 1
+    return {"by_kind": by, "claims": len(once), "restatements": len(cl) - len(once)}
 
 
 def counts_by_root(df: pd.DataFrame | None = None) -> list[dict]:

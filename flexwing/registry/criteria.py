@@ -46,11 +46,19 @@ SAME_ANGLE
 BUILT_RANGE
     the designs a family verdict uses: ratios L_r/L or W_r/W from 0.25 to 1, the range the
     paper's text supports. Its smallest quoted ratio is "0.25 ≲ L_r/L < 1" (Flight
-    performance); chordwise it shows wings below "W_r/W < 0.4" and moments of inertia that
-    vary "by nearly one order of magnitude", which flexwing's designs approach at W_r/W = 0.25
-    (a ratio of 5.0, the lower edge of 'nearly'); and a wing at 0.25 already stacks
-    1 + n/0.25 = 9 sheets in its thick part. The grid's designs below 0.25 (down to 0.05,
-    41 sheets) are shown as sensitivity, never as the basis of a verdict.
+    performance); chordwise it shows wings below "W_r/W < 0.4"; and a wing at 0.25 already
+    stacks 1 + n/0.25 = 9 sheets in its thick part. The grid's designs below 0.25 (down to
+    0.05, 41 sheets) are shown as sensitivity, never as the basis of a verdict. (The range is
+    not read from any claim it then tests: the chordwise contrast of moments of inertia,
+    ``design.I_order``, is judged on it, not used to set it.)
+SAME_INERTIA
+    two moments of inertia (or two ratios of them) within 3.8 % are the same: the paper gives
+    its wings' mass as "m = 1.3 ± 0.05 g" (Experimental Design), and at a fixed layout a wing's
+    moment of inertia is proportional to its mass, so a wing's I is known to ±0.05/1.3 = 3.8 %
+    at best. A ratio of two wings' I carries both wings' spread (up to 7.7 %); the smaller,
+    one-wing figure is used, so the tie is the narrower of the two. A value short of a
+    threshold by less than this is a tie and satisfies it; the scorecard shows the verdict at
+    half and double the threshold beside it (the tie itself is not scaled).
 SAME_TRANSIENT
     "longer / shorter transience" against the control: the paper measures a transient with a
     camera at 400 frames per second; one frame, 2.5 ms, is 1.6 % of its scaling transient
@@ -81,6 +89,9 @@ OUTPERFORM_MARGIN = SAME_RANGE  # "outperform": a range more than SAME_RANGE abo
 SAME_ANGLE = 1.0  # deg
 SAME_TRANSIENT = (1 / 400) / 0.16
 BUILT_RANGE = (0.25, 1.0)
+SAME_INERTIA = 0.05 / 1.3  # relative: the paper's mass tolerance over its mass
+#: The physical insignificances a registry row may name as its ``tie`` (relative).
+TIES = {"SAME_INERTIA": SAME_INERTIA}
 
 _whole_grid = [False]
 
