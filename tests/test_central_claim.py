@@ -128,20 +128,25 @@ def test_rigid_tip_control_flies_the_control_in_every_model():
     assert (df.loc[["articulated", "coupled"], "flexibility effect (%)"].abs() > 0).all()
 
 
-def test_rigid_tip_twin_in_the_calibrated_model_flies_each_draws_control():
-    """Under every posterior draw the stiffened tips converge to the rigid plate, which with
-    equal mass and I is the control of that draw; the flexible column is the calibration's own
-    tip wing, and the weights are the calibration's."""
+def test_rigid_tip_twin_in_the_calibrated_model_is_each_draws_control():
+    """Under the draws where the stiffened twin is flown, it converges to the rigid plate, which
+    with equal mass and I is the control of that draw (to the printed bound, 1e-3 %); the
+    flexible column is the calibration's own tip wing, and the weights are the calibration's."""
     df = cc.rigid_tip_calibrated()
     pred = studies.calibration.predictive()
     ok = df["weight"] > 0
     assert ok.sum() >= len(df) // 2
-    assert (df.loc[ok, "layout effect (%)"].abs() < 0.01).all()
+    flown = df["rigid tips, flown (m)"].notna()
+    assert flown.sum() == min(cc.TWIN_DRAWS, ok.sum()) and not (flown & ~ok).any()
+    assert (df.loc[flown, "layout effect (%)"].abs() < 1e-3).all()
+    assert cc.layout_effect_calibrated_max() < 1e-3
     assert df["flexible tips (m)"].equals(pred["tips_range"])
     assert df["weight"].sum() == pytest.approx(1.0)
     lo, med, hi = cc.calibrated_effect()
     assert lo <= med <= hi
-    # the flexible wing's gain over its rigid twin is the calibration's gain over the control,
-    # less the (vanishing) layout effect
+    # against the flown twin, the flexible wing's gain is the one against the control
+    against_twin = 100 * (df["flexible tips (m)"] / df["rigid tips, flown (m)"] - 1)
+    assert (against_twin[flown] - df.loc[flown, "flexibility effect (%)"]).abs().max() < 1e-3
+    # the flexible wing's gain over its rigid twin is the calibration's gain over the control
     gain = studies.calibration.tip_gain()
     assert med == pytest.approx(gain["median"], abs=0.01)

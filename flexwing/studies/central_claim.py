@@ -90,6 +90,12 @@ ALPHA, POWER = 0.05, 0.80
 #: articulated and coupled models converge to the rigid plate as K grows: spanwise and coupled
 #: chapters' stiffness-convergence tables).
 RIGID_TIP_FACTOR = 1.0e4
+#: Posterior draws under which the calibrated study flies the rigid-tip twin itself (evenly
+#: spaced over the flown draws). Under every draw the twin is the control's rigid body (equal
+#: mass and I; Table 1), which those flights check; at ``RIGID_TIP_FACTOR`` the hinge is stiff
+#: and a flight costs ~350 control flights, so flying it under all 48 draws would make this one
+#: check the longest study of the book.
+TWIN_DRAWS = 8
 
 
 # ----------------------------------------------------------------------- the budget
@@ -331,19 +337,29 @@ def _rigid_twin_one(args) -> float:
 def rigid_tip_calibrated() -> pd.DataFrame:
     """The missing control in the calibrated model: for each posterior draw of the calibration
     that the calibration flew (:func:`flexwing.studies.calibration.predictive`, with its
-    importance weight), the tip design with rigid tips (hinge stiffness x ``RIGID_TIP_FACTOR``)
-    from the draw's own release height, beside the same design flexible and the control of
-    that draw. A draw whose flights failed keeps weight 0."""
+    importance weight), the tip design flexible against its rigid-tip twin.
+
+    The twin of a spanwise design is the control's rigid body under every draw (equal mass and
+    moment of inertia, and strip theory), so its range is the draw's control range; under
+    ``TWIN_DRAWS`` draws, evenly spaced over the flown ones, the twin is flown itself (hinge
+    stiffness x ``RIGID_TIP_FACTOR``, from the draw's own release height) and its column
+    "layout effect (%)" checks that identity (NaN under the other draws). "flexibility effect
+    (%)" is the flexible wing against its twin. A draw whose flights failed keeps weight 0."""
     df = calibration.predictive()
-    ok = df["status"] == "ok"
-    todo = [(u, H) for u, H, good in zip(calibration.calibrate()["u_draws"], df["H"], ok,
-                                         strict=True) if good]
-    ranges = iter(calibration.pmap(_rigid_twin_one, todo))
+    ok = (df["status"] == "ok").to_numpy()
+    flown = np.flatnonzero(ok)
+    picked = flown[np.linspace(0, len(flown) - 1, min(TWIN_DRAWS, len(flown))).round()
+                   .astype(int)] if len(flown) else flown
+    u_draws = calibration.calibrate()["u_draws"]
     out = pd.DataFrame({"weight": df["weight"], "control (m)": df["range"],
                         "flexible tips (m)": df["tips_range"]})
-    out["rigid tips (m)"] = [next(ranges) if good else math.nan for good in ok]
-    out["layout effect (%)"] = 100 * (out["rigid tips (m)"] / out["control (m)"] - 1)
-    out["flexibility effect (%)"] = 100 * (out["flexible tips (m)"] / out["rigid tips (m)"] - 1)
+    twin = np.full(len(df), math.nan)
+    twin[picked] = calibration.pmap(_rigid_twin_one, [(u_draws[i], df["H"].iloc[i])
+                                                      for i in picked])
+    out["rigid tips, flown (m)"] = twin
+    out["layout effect (%)"] = 100 * (out["rigid tips, flown (m)"] / out["control (m)"] - 1)
+    out["flexibility effect (%)"] = 100 * (out["flexible tips (m)"] / out["control (m)"] - 1)
+    out.loc[~ok, "flexibility effect (%)"] = math.nan
     return out
 
 
@@ -355,9 +371,14 @@ def calibrated_effect(column: str = "flexibility effect (%)",
     if column not in ("layout effect (%)", "flexibility effect (%)"):
         raise ValueError(f"column = {column!r}; the allowed values are 'layout effect (%)', "
                          "'flexibility effect (%)'")
-    ok = df["weight"] > 0
+    ok = (df["weight"] > 0) & df[column].notna()  # the layout effect: the flown twins only
     return [float(v) for v in calibration.weighted_quantile(df.loc[ok, column],
                                                             df.loc[ok, "weight"], list(levels))]
+
+
+def layout_effect_calibrated_max() -> float:
+    """Largest |range change| (%) of the flown rigid-tip twins against their draws' control."""
+    return float(rigid_tip_calibrated()["layout effect (%)"].abs().max())
 
 
 def layout_effect_max() -> float:
