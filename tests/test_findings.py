@@ -122,11 +122,28 @@ def test_a_changed_value_or_verdict_rewrites_the_sentence():
 def test_the_central_claim_finding_follows_its_rows():
     text = findings.central_claim(findings.Rows(fixture())).text
     assert "stay 4.0 times below" in text and "-0.50 %" in text and "+3.0 %" in text
-    assert "above 6.0 %" in text and "flies the control's range" in text
+    assert "above 6.0 %" in text and "ambiguous" not in text
+    assert text.startswith("If flutter onset is set by the reduced velocity")
+    assert "not tested" in text
     moved = findings.central_claim(findings.Rows(fixture(**{
         "ext.central.flutter_in_flight": (1.5, "reproduced"),
-        "ext.central.layout_alone": (0.5, "differs")}))).text
-    assert "tips reach the reduced velocity" in moved and "does not fly" in moved
+        "ext.central.resolution": (6.0, "ambiguous reading")}))).text
+    assert "tips at $L_r/L$ = 0.75 reach the reduced velocity" in moved
+    assert "spread of the seven-flight means (**ambiguous reading**)" in moved
+
+
+def test_a_ratio_within_the_noise_of_one_is_printed_as_a_bound():
+    assert findings._sig4(1.0000001) == "1 (within 10⁻⁵)"
+    assert findings._sig4(0.99999993) == "1 (within 10⁻⁵)"
+    assert findings._sig4(1.324) == "1.324"
+    assert findings._sig4(1.0002) != "1 (within 10⁻⁵)"
+
+
+def test_tips_that_bend_up_too_little_to_see_are_said_to_bend_up():
+    text = findings.bending_direction(findings.Rows(fixture(
+        **{"span.tips_up_sim": (0.06, "differs")}))).text
+    assert "bend up in every Table 1 design, but by less than the wing's own thickness" in text
+    assert "+0.06 mm" in text
 
 
 def test_a_missing_row_is_an_error_naming_it():
@@ -235,19 +252,18 @@ def test_every_model_chapter_opens_with_its_finding_box():
 
 
 def test_the_front_page_title_says_what_the_verdicts_say():
-    """The title states that the model reproduces the losses of the most flexible wings but
-    not the 15 % gain: the registry's verdicts must say the same."""
+    """The title states that no quasi-steady model gives the 15 % gain: the registry's verdicts
+    must say the same for the paper's model, the calibrated one and the coupled one."""
     from pathlib import Path
 
     intro = (Path(__file__).resolve().parents[1] / "book" / "intro.md").read_text()
     title = re.search(r"^# (.*)$", intro, re.M).group(1)
-    assert "losses reproduced, the 15\u00a0% gain not" in title
-    score = claims.evaluate([claims.get(i) for i in (
-        "span.significant_decrease", "span.no_outperform_tips", "flight.tips075.range")])
+    assert "no quasi-steady model gives the 15\u00a0% gain" in title
+    ids = ("flight.tips075.range", "flight.improvement", "coupled.improvement",
+           "ext.central.flexibility_calibrated")
+    score = claims.evaluate([claims.get(i) for i in ids])
     v = dict(zip(score["id"], score["verdict"], strict=True))
-    assert v["span.significant_decrease"] == "reproduced"
-    assert v["span.no_outperform_tips"] == "reproduced"
-    assert v["flight.tips075.range"] != "reproduced"
+    assert all(v[i] == "differs" for i in ids), v
 
 
 def test_the_coupled_finding_names_the_verdicts_its_open_choices_move():
@@ -279,3 +295,18 @@ def test_the_front_page_counts_fold_the_roots_and_keep_the_paper_apart():
     assert f"Of the paper's {c['claims']} claims" in sentence
     others = c["extension"]["claims"] + c["peer"]["claims"]
     assert f"{others} claims about" in sentence
+
+
+def test_the_front_pages_first_screen_follows_the_verdicts():
+    """The three findings in short are built from the rows: a changed verdict rewrites them."""
+    score = claims.evaluate()
+    text = findings.in_short(score)
+    assert text.count("\n- ") == 2 and text.startswith("- **The 15\u00a0% gain**")
+    moved = score.copy()
+    i = moved.index[moved["id"] == "coupled.no_outperform"][0]
+    moved.loc[i, "verdict"] = "differs"
+    j = moved.index[moved["id"] == "flight.improvement"][0]
+    moved.loc[j, "paper's model"] = "matches"
+    out = findings.in_short(moved)
+    assert "has a wing beat the control (**differs**)" in out
+    assert "unlike the paper's own model" in out and "unlike" not in text

@@ -62,12 +62,20 @@ def verdict_words(v: str) -> str:
             "check)", "error": "**could not be computed**"}.get(v, f"**{v}**")
 
 
+#: A range ratio closer to 1 than this is printed as "1 within 10^-5": equal to the control's
+#: range at every precision that matters (the flight ranges' numerical noise floor,
+#: checks.range_noise_floor, is about 5e-7 of a range; printing more digits would show noise).
+NEAR_ONE = 1e-5
+
+
 def _sig4(x: float) -> str:
-    """A ratio near 1 with enough digits to show how near: at least 4 significant figures,
-    more when x - 1 is smaller than 10^-3 (the book's formatter)."""
+    """A ratio near 1: 4 significant figures, more when x - 1 is smaller than 10^-3 (the book's
+    formatter), and within :data:`NEAR_ONE` of 1 the bound "1 (within 10⁻⁵)"."""
 
     d = abs(x - 1.0)
-    sig = 4 if d == 0 or d >= 1e-3 else min(8, 2 - math.floor(math.log10(d)))
+    if d < NEAR_ONE:
+        return "1 (within 10⁻⁵)"
+    sig = 4 if d >= 1e-3 else min(8, 2 - math.floor(math.log10(d)))
     return fmt(x, sig=sig, strip=sig > 4)
 
 
@@ -89,17 +97,24 @@ def control_wing(r: Rows) -> Finding:
         parts.append(f"its {' and '.join(outside)} fall outside them")
     side = "steeper than" if b > 43 else "shallower than" if b < 43 else "equal to"
     return Finding(
-        f"The rigid model's control wing descends at β = {b:.1f}°, {abs(b - 43):.1f}° {side} "
-        f"the 43° measured ({verdict_words(r.verdict('flight.control.beta'))}); "
-        + ", and ".join(parts) + ".", "tbl-rigid-claims", "The rigid control wing", chapter='rigid')
+        f"flexwing's reconstruction of the paper's rigid model, which the paper reports matching "
+        f"the control wing's flight quantitatively, descends at β = {b:.1f}°, {abs(b - 43):.1f}° "
+        f"{side} the 43° measured ({verdict_words(r.verdict('flight.control.beta'))}); "
+        + ", and ".join(parts) + ". The text gives the force coefficients' fitted maxima but "
+        "not their curves over the angle of attack, which flexwing had to choose; fitted to the "
+        "control's own measurements, the coefficients close the gap.",
+        "tbl-rigid-claims", "The rigid control wing", chapter='rigid')
 
 
 def control_range(r: Rows) -> Finding:
     x = r.value("flight.control.range")
     return Finding(
-        f"With the release height inferred from the paper's quoted (β, range) pairs, the control "
-        f"lands {x:.2f} m from the release against the quoted 1 m "
-        f"({verdict_words(r.verdict('flight.control.range'))}).", "fig-release-setup",
+        f"The text does not give the release height; flexwing takes the glide height "
+        f"x tan β of the paper's quoted (β, range) pairs plus the model's own drop before its "
+        f"glide sets in, and from there the control lands {x:.2f} m from the release against "
+        f"the quoted 1 m ({verdict_words(r.verdict('flight.control.range'))}), shorter because "
+        f"its glide is steeper: the same discrepancy as the descent angle, not a second one.",
+        "fig-release-setup",
         "The rigid control wing, release height", chapter='rigid')
 
 
@@ -179,7 +194,10 @@ def bending_direction(r: Rows) -> Finding:
         f"The scaling law's moment ratio for flexible tips is {ratio:.2f}, the paper's 3/2 "
         f"({verdict_words(r.verdict('scaling.tips_ratio'))}); in the coupled model {cpl}; in "
         f"the paper's model with its printed hinge terms the tips "
-        f"{'bend up' if r.holds('span.tips_up_sim') else 'do not bend up'} (smallest tip "
+        + ("bend up" if r.holds("span.tips_up_sim") else
+           "bend up in every Table 1 design, but by less than the wing's own thickness, which "
+           "flexwing takes as the least visible bending" if tips > 0 else "do not bend up")
+        + f" (smallest tip "
         f"displacement {_with_unit(tips, _unit_of(r('span.tips_up_sim')))}, "
         f"{verdict_words(r.verdict('span.tips_up_sim'))}) {base_text} "
         f"({verdict_words(r.verdict('span.base_down_sim'))}).",
@@ -317,27 +335,30 @@ def added_mass(r: Rows) -> Finding:
 
 def central_claim(r: Rows) -> Finding:
     """The 15 % claim put to a physical test (book/central_claim.md): can the optimal wing's
-    tips flutter in flight, does flexibility own any of the gain, and what the tunnel's largest
-    deficit buys at most."""
+    tips flutter in flight, does flexibility own any of the gain, what the tunnel's largest
+    deficit buys at most, and can seven drops resolve the gain."""
     ratio = r.value("ext.central.flutter_in_flight")
     flutter = ("reach" if r.holds("ext.central.flutter_in_flight") else
                f"stay {1 / ratio:.1f} times below")
-    twin = ("flies the control's range in every model" if r.holds("ext.central.layout_alone")
-            else "does not fly the control's range")
     flex = r.value("ext.central.flexibility_coupled")
+    res_v = r.verdict("ext.central.resolution")
+    res = (f"seven drops per wing resolve differences above "
+           f"{r.value('ext.central.resolution'):.1f} % if the quoted ±1° is one flight's "
+           f"scatter")
+    if res_v == "ambiguous reading":
+        res += (", but only differences of about the claim's own size if it is the spread of "
+                "the seven-flight means (**ambiguous reading**)")
     return Finding(
-        f"Put to a physical test, flutter does not explain the 15 % gain at $L_r/L$ = 0.75: "
-        f"in flight its tips {flutter} the reduced velocity at which the paper's own tunnel saw "
-        f"no flutter ({verdict_words(r.verdict('ext.central.flutter_in_flight'))}); the same "
-        f"wing with rigid tips {twin}, and flexibility's share of the gain is {flex:+.2f} % "
-        f"in the coupled model and {_pct(r.value('ext.central.flexibility_calibrated'))} % "
-        f"with the coefficients calibrated to the control; "
-        f"the tunnel's largest deficit credited as pure drag saving buys "
-        f"{_pct(r.value('ext.central.extension_top'))} %; seven drops per wing resolve "
-        f"differences above {r.value('ext.central.resolution'):.1f} % if the quoted ±1° is one "
-        f"flight's scatter.", "fig-budget", "The central claim under test",
-        chapter="central_claim")
-
+        f"If flutter onset is set by the reduced velocity, as flexwing reads the paper's tunnel "
+        f"observations, the tips at $L_r/L$ = 0.75 {flutter} the reduced velocity at which "
+        f"that tunnel saw no flutter ({verdict_words(r.verdict('ext.central.flutter_in_flight'))}"
+        f"); flexibility's own share of the range, against the same wing with rigid tips, is "
+        f"{flex:+.2f} % in the coupled model and "
+        f"{_pct(r.value('ext.central.flexibility_calibrated'))} % with the coefficients "
+        f"calibrated to the control; the tunnel's largest deficit credited as pure drag saving "
+        f"buys {_pct(r.value('ext.central.extension_top'))} %; {res}. No flexwing model has a "
+        f"tip vortex, so the mechanism the paper proposes is bounded here, not tested.",
+        "fig-budget", "The central claim under test", chapter="central_claim")
 
 
 #: The front page's findings, most important first: the paper's central claim, what its model
@@ -361,7 +382,7 @@ USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.r
             "ext.added_mass.control.beta", "ext.added_mass.control.range",
             "flight.tips075.gain", "span.significant_decrease", "ext.central.flutter_in_flight",
             "ext.central.flexibility_coupled", "ext.central.extension_top",
-            "ext.central.resolution", "ext.central.layout_alone",
+            "ext.central.resolution",
             "ext.central.flexibility_calibrated")
 
 
@@ -437,6 +458,46 @@ def _link(f: Finding, where: bool = True) -> str:
     kind = "Fig." if f.target.startswith("fig-") else "Table"
     text = f"{f.where}, {kind} %s" if where else f"{kind} %s"
     return f"{{numref}}`{text} <{f.target}>`"
+
+
+# ------------------------------------------------------------------ the front page's first screen
+def in_short(score: pd.DataFrame) -> str:
+    """The front page's three findings in short (a MyST list), above its counts: the 15 % gain,
+    the losses, the text's slips; built from the rows, each with its verdict, and each linked to
+    the chapter that shows it."""
+    r = Rows(score)
+    pc = "\u00a0%"  # no line break between a number and its %
+    gain = 100 * (r.value("flight.tips075.range") / r.value("flight.control.range") - 1)
+    own = ("as the paper found of its own model" if r("flight.improvement")["paper's model"]
+           == "misses" else "unlike the paper's own model")
+    gain_line = (
+        f"**The 15{pc} gain** is in no flexwing model, {own}: {_pct(gain)}{pc} in the paper's "
+        f"model ({verdict_words(r.verdict('flight.tips075.range'))}), "
+        f"{_pct(r.value('ext.central.flexibility_calibrated'))}{pc} with its coefficients "
+        f"calibrated to the control, {_pct(r.value('coupled.improvement'))}{pc} in the "
+        f"consistent coupled model; none has the tip vortex the paper credits "
+        f"({{doc}}`central_claim`).")
+    loss_line = (
+        f"**The losses.** The printed model "
+        f"{'gives' if r.holds('span.significant_decrease') else 'misses'} the most flexible "
+        f"wings' loss ({verdict_words(r.verdict('span.significant_decrease'))}), but its "
+        f"flexible-base wings fly erratically, the best {_sig4(r.value('span.no_outperform'))}× "
+        f"the control's range ({verdict_words(r.verdict('span.no_outperform'))}); "
+        f"flexwing's consistent coupled "
+        f"model has {'no wing beat' if r.holds('coupled.no_outperform') else 'a wing beat'} "
+        f"the control ({verdict_words(r.verdict('coupled.no_outperform'))}) but its most "
+        f"flexible wings lose "
+        f"{'as much as' if r.holds('coupled.significant_decrease') else 'less than'} measured "
+        f"({_sig4(r.value('coupled.significant_decrease'))}×, "
+        f"{verdict_words(r.verdict('coupled.significant_decrease'))}) ({{doc}}`spanwise`).")
+    k = scorecard_counts(score)["by_kind"]["erratum"]
+    b = r.value("flight.control.beta")
+    text_line = (
+        f"**The text and the control.** {k['differs']} of {k['claims']} checks of the paper's "
+        f"formulas and numbers confirm a slip; flexwing's rigid model descends at {b:.1f}°, "
+        f"not the 43° the paper's matched, until its coefficients are fitted to the control "
+        f"({{doc}}`calibration`).")
+    return "\n".join(f"- {x}" for x in (gain_line, loss_line, text_line))
 
 
 # ------------------------------------------------------------------ the thesis and the counts
@@ -667,8 +728,9 @@ CHAPTERS: dict[str, Chapter] = {
                    f"the paper's model cannot explain it, and flutter weakening the tip "
                    f"vortex is the candidate mechanism."),
         lambda r: ("An extension of flexwing's own: beam theory with a 2-D added-mass estimate, "
-                   "the paper's own tunnel observations as the flutter anchor, a resolution "
-                   "estimate that rests on reading the quoted ±1° as one flight's scatter, and a "
+                   "the paper's own tunnel observations as the flutter anchor (onset read as a "
+                   "reduced velocity), a resolution estimate under both readings of the quoted "
+                   "±1°, and a "
                    "rigid-tip twin flown in every model flexwing has, the calibrated one "
                    f"included (where flexibility owns "
                    f"{_pct(r.value('ext.central.flexibility_calibrated'))} % of range: "

@@ -291,6 +291,16 @@ def mass_spread_effect() -> float:
     return float(out[0] / out[1] - 1)
 
 
+def mass_spread_effect_measured() -> float:
+    """The same range change (fraction) at the paper's measured mass sensitivity instead of the
+    model's: a rigid wing needs half the weight for the 15 % gain ("its weight would have to be
+    reduced by half"), read as a power law x ~ m^e, e = ln(1.15) / ln(0.5)."""
+    lo, hi = quoted.value("design.mass")
+    e = math.log(1 + quoted.value("flight.tips075.gain") / 100) / math.log(
+        quoted.value("flight.half_weight"))
+    return float((lo / hi) ** e - 1)
+
+
 # ----------------------------------------------------------------------- the missing control
 @persistent
 def rigid_tip_control(lam: float = OPTIMAL) -> pd.DataFrame:
@@ -299,16 +309,18 @@ def rigid_tip_control(lam: float = OPTIMAL) -> pd.DataFrame:
 
     Rigid and added-mass models: the plate has no hinge, and the spanwise layout does not enter
     (strip theory; I = m W^2 / 12 for every spanwise design), so the rigid-tip wing is the control
-    by construction; it is flown anyway. Articulated and coupled models: the hinge stiffness
+    by construction; it is flown anyway, and its ranges are distances (the added-mass wing
+    tumbles the other way and drifts towards -x, as in its chapter). Articulated and coupled
+    models: the hinge stiffness
     times ``RIGID_TIP_FACTOR`` (the coupled model keeps the real masses of the rigid middle and
     the tips)."""
     wing = designs.flexible_tips(lam)
     ctrl = designs.control()
     H = release.release_height()
     rows = []
-    for model in ("rigid", "added_mass"):
-        x_c = simulate.fly(ctrl, H=H, model=model).range
-        x_r = simulate.fly(wing, H=H, model=model).range
+    for model in ("rigid", "added_mass"):  # |range|: the added-mass wing drifts towards -x
+        x_c = abs(simulate.fly(ctrl, H=H, model=model).range)
+        x_r = abs(simulate.fly(wing, H=H, model=model).range)
         rows.append({"model": model, "control (m)": x_c, "rigid tips (m)": x_r,
                      "flexible tips (m)": math.nan})
     for model in ("articulated", "coupled"):
