@@ -20,6 +20,8 @@ def test_symbols_are_typeset_and_code_names_are_not():
     assert "criteria.MONOTONIC" in out  # a code name keeps its letters
     assert typeset_html("a mass m = 1.3 g") == "a mass m = 1.3 g"  # a lone letter stays text
     assert typeset_html("x < y & z") == "x &lt; y &amp; z"
+    assert typeset_html("10^0.7 = 5.01 and kg m^2.") == \
+        "10<sup>0.7</sup> = 5.01 and kg m<sup>2</sup>."  # a decimal power, a unit's
 
 
 def test_claims_tables_typeset_the_quotes_symbols():

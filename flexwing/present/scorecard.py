@@ -442,7 +442,7 @@ def typeset_myst(text: str) -> str:
 def typeset_html(text: str) -> str:
     """``text`` as HTML with the paper's symbols written in ASCII (``h_f``, ``rho_s``,
     ``L_r/L``, ``M_aero/M_inertia``) as inline math in the book's notation, and unit powers
-    (``m^3``) as superscripts. Everything else is escaped."""
+    (``m^3``) and decimal powers (``10^0.7``) as superscripts. Everything else is escaped."""
     import html
 
     from flexwing.base.notation import SYMBOLS
@@ -456,7 +456,7 @@ def typeset_html(text: str) -> str:
         out.append(f'<span class="math notranslate nohighlight">\\({tex}\\)</span>')
         pos = m.end()
     out.append(html.escape(text[pos:]))
-    return re.sub(r"\^(-?\d)", r"<sup>\1</sup>", "".join(out))
+    return re.sub(r"\^(-?\d+(?:\.\d+)?)", r"<sup>\1</sup>", "".join(out))
 
 
 def chapter_titles() -> dict[str, str]:
