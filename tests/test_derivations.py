@@ -150,3 +150,25 @@ def test_exporter_refuses_what_it_cannot_resolve():
     with pytest.raises(ex.Unresolved, match="glue key"):
         ex.rewrite_markdown(_FakeBuild(), "scaling", "{glue:text}`nope`")
     assert ex.leftover("a {numref}`fig-x` b") == ["{numref}`fig-x`"]
+
+
+def test_every_numbered_equation_of_a_chapter_shows_its_label():
+    """A numbered equation written into a chapter (not made by ``derivation``) shows its
+    stable label beside its number, as the derivations do: the line above its block reads
+    "Result `label`, Eq. {eq}`eq-label`:", so that a reader can cite it by label."""
+    import re
+    from pathlib import Path
+
+    book = Path(__file__).resolve().parents[1] / "book"
+    bare = []
+    for md in sorted(book.glob("*.md")):
+        lines = md.read_text().splitlines()
+        for i, line in enumerate(lines):
+            m = re.match(r"^\s*:label: (eq-\S+)", line)
+            if not m or not re.match(r"^\s*```\{(glue:)?math\}", lines[i - 1]):
+                continue
+            above = [x for x in lines[max(0, i - 4):i - 1] if x.strip()]
+            lab = m.group(1).removeprefix("eq-")
+            if not above or f"Result `{lab}`, Eq. {{eq}}`eq-{lab}`" not in above[-1]:
+                bare.append(f"{md.name}: {m.group(1)}")
+    assert bare == []

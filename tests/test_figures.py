@@ -199,18 +199,20 @@ def coupled_inputs():
     """The studies book/coupled.md draws, with the chapter's arguments."""
     from flexwing import studies
 
-    sweeps = {f: studies.coupled.both(f) for f in designs.SPANWISE}
-    pairs = {"flexible_tips": [studies.coupled.flight("flexible_tips", 0.25, "articulated"),
-                               studies.coupled.flight("flexible_tips", 0.25)],
-             "flexible_base": [studies.coupled.flight("flexible_base", 0.8, "articulated"),
-                               studies.coupled.flight("flexible_base", 0.8)]}
+    dec = studies.coupled.DECOUPLED
+    sweeps = {f: {"printed": studies.paper.spanwise_sweep(f), "coupled": studies.coupled.sweep(f),
+                  dec: studies.paper.spanwise_sweep(f, dec)} for f in designs.SPANWISE}
+
+    def three(f, r, r_variant=None):
+        return [studies.paper.spanwise_flight(f, r), studies.coupled.flight(f, r),
+                studies.coupled.flight(f, r if r_variant is None else r_variant, "articulated")]
+
+    pairs = {"flexible_tips": three("flexible_tips", 0.25),
+             "flexible_base": three("flexible_base", 0.8)}
     lam_min = min(designs.TABLE1_SPANWISE_RATIOS)
-    lam_art = studies.paper.most_flexible_flying("flexible_base", studies.coupled.DECOUPLED)
-    tr_pairs = {"flexible_tips": [studies.coupled.flight("flexible_tips", lam_min, "articulated"),
-                                  studies.coupled.flight("flexible_tips", lam_min)],
-                "flexible_base": [studies.coupled.flight("flexible_base", lam_art, "articulated"),
-                                  studies.coupled.flight("flexible_base", lam_art),
-                                  studies.coupled.flight("flexible_base", lam_min)]}
+    lam_art = studies.paper.most_flexible_flying("flexible_base", dec)
+    tr_pairs = {"flexible_tips": three("flexible_tips", lam_min),
+                "flexible_base": three("flexible_base", lam_min, lam_art)}
     return {"performance": (sweeps,), "swing": (sweeps,), "shapes": (pairs,),
             "flapping": (pairs,), "trajectories": (tr_pairs, studies.paper.control_flight())}
 

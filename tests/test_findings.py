@@ -279,3 +279,23 @@ def test_the_front_page_counts_fold_the_roots_and_keep_the_paper_apart():
     assert f"Of the paper's {c['claims']} claims" in sentence
     others = c["extension"]["claims"] + c["peer"]["claims"]
     assert f"{others} claims about" in sentence
+
+
+def test_the_fold_clause_says_which_model_folds_and_which_does_not():
+    """The buckling finding's fold clause is built from each model's fold threshold: a model
+    that folds no base is named among those that do not, one that folds is named with its
+    threshold, and the centre-of-mass threshold is stated either way."""
+    folds = {"flight": {"printed": 0.0, "centre-of-mass": 0.0, "coupled": 0.0,
+                        "derived": 0.625}, "free body": 0.022}
+    text = findings.fold_clause(folds)
+    assert "no flexible-base hinge folds in the paper's model (printed hinge terms), the " \
+           "centre-of-mass variant or the coupled model" in text
+    assert "derived hinge-on-axis variant folds every base up to $L_r/L$ = 0.625" in text
+    assert "0.022" in text
+    flipped = findings.fold_clause({"flight": {"printed": 0.3, "coupled": 0.0},
+                                    "free body": 0.0})
+    assert "the paper's model (printed hinge terms) folds every base up to $L_r/L$ = 0.3" \
+        in flipped and "no base would fold" in flipped
+    r = findings.Rows(fixture())
+    assert findings.fold_clause(folds) in findings.buckling(r, folds).text
+    assert "fold" not in findings.buckling(r).text

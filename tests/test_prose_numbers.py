@@ -151,7 +151,8 @@ def glued(chapter: str, monkeypatch) -> dict:
     import flexwing.present.book
 
     values: dict = {}
-    monkeypatch.setattr(flexwing.present.book, "glue", lambda name, v: values.__setitem__(name, v))
+    monkeypatch.setattr(flexwing.present.book, "glue",
+                        lambda name, v, *a, **kw: values.__setitem__(name, v))
     src = (BOOK / chapter).read_text()
     cell = next(m.group(1) for m in re.finditer(
         r"```\{code-cell\} ipython3\n:tags: \[(?:hide-input|remove-cell)\]\n(.*?)\n```", src,

@@ -72,3 +72,30 @@ def test_flutter_deficit_model():
 def test_master_curve_and_reynolds():
     assert studies.tunnel.master_curve(math.pi / 2) == pytest.approx(0.88)
     assert aero.reynolds(1.0) == pytest.approx(PAPER.planform.W / PAPER.assumptions.nu)
+
+
+def test_air_added_mass_lowers_the_hinge_by_the_inertia_ratio():
+    """With the air's added mass (the coupled model's strip estimate) a lone sheet rings
+    sqrt(sigma / (sigma + m_a)) as fast, and a pane as flown sqrt(I_x / (I_x + I_a)) as fast,
+    with I_a per pane the coupled model's added inertia (which holds both panes)."""
+    import math
+
+    from flexwing.models import coupled, one_hinge
+    from flexwing.paper import designs
+    from flexwing.paper.constants import PAPER
+
+    L = 30e-3
+    m_a = coupled.strip_added_mass(PAPER)
+    sigma = PAPER.materials.rho_s * PAPER.materials.h_f
+    assert stiffness.hinge_frequency(L, added_mass=True) / stiffness.hinge_frequency(L) == \
+        pytest.approx(math.sqrt(sigma / (sigma + m_a)), rel=1e-12)
+    for w in (designs.flexible_tips(0.5), designs.flexible_base(0.5)):
+        eff = stiffness.air_effect(w)
+        I_a = stiffness.added_inertia(w)
+        assert 2 * I_a == pytest.approx(coupled.params(w, added_mass=True).I_a, rel=1e-12)
+        assert eff["frequency ratio"] == pytest.approx(math.sqrt(w.I_x / (w.I_x + I_a)),
+                                                       rel=1e-12)
+        assert eff["with air added mass"]["damping ratio"] / eff["in vacuo"]["damping ratio"] \
+            == pytest.approx(eff["frequency ratio"], rel=1e-12)
+    with pytest.raises(ValueError, match="added_mass"):
+        one_hinge.params(L, added_mass="yes")

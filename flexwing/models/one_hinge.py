@@ -66,13 +66,25 @@ def rhs_jacobian(t, y, p):
 register(rhs, rows=rhs_rows, jacobian=rhs_jacobian)
 
 
-def params(L_hat: float, *, rho_s: float | None = None, paper: Paper = PAPER) -> Params:
+def params(L_hat: float, *, rho_s: float | None = None, paper: Paper = PAPER,
+           added_mass: bool = False) -> Params:
     """(I_x, K, k_s) of a one-sheet part of length L_hat (m): I_x = rho_s h_f W L_hat^3 / 3,
-    K = 4 E J / L_hat with J = W h_f^3 / 12, k_s = (k_s per length) L_hat."""
+    K = 4 E J / L_hat with J = W h_f^3 / 12, k_s = (k_s per length) L_hat.
+
+    ``added_mass=True`` adds the air's added inertia of the moving sheet, m_a W L_hat^3 / 3
+    with m_a the strip estimate of :func:`flexwing.models.coupled.strip_added_mass` (the
+    coupled model's option, named there once): the pane "with air added mass" of the
+    stiffness and tunnel chapters. The default is the paper's one-hinge model, in vacuo."""
     mat, W = paper.materials, paper.planform.W
     L_hat = check_positive("L_hat", L_hat)
+    if not isinstance(added_mass, bool):
+        raise ValueError(f"added_mass = {added_mass!r}; the allowed values are True, False")
     rho_s = mat.rho_s if rho_s is None else check_positive("rho_s", rho_s)
     I_x = rho_s * mat.h_f * W * L_hat**3 / 3
+    if added_mass:
+        from flexwing.models.coupled import strip_added_mass
+
+        I_x += strip_added_mass(paper) * W * L_hat**3 / 3
     K = 4 * mat.E * (W * mat.h_f**3 / 12) / L_hat
     k_s = paper.hinge.k_s_per_length * L_hat
     return Params(float(I_x), float(K), float(k_s))

@@ -59,7 +59,8 @@ HINGE_OVER_BEAM = math.sqrt(12.0) / 1.8751040687119611**2
 
 
 def hinge_frequency(L_hat: float, **kw) -> float:
-    """Undamped frequency of the one-hinge model (Hz)."""
+    """Undamped frequency of the one-hinge model (Hz); ``added_mass=True`` (keyword of
+    :func:`flexwing.models.one_hinge.params`) with the air's added inertia."""
     return one_hinge.natural_frequency(one_hinge.params(L_hat, **kw)) / (2 * math.pi)
 
 
@@ -117,7 +118,36 @@ def part_table(wings) -> list[dict]:
     return rows
 
 
-def flight_hinge(wing: Wing) -> dict:
+def pane_length(wing: Wing) -> float:
+    """Length (m) of one moving pane from its hinge: L_f/2 for tips, L/2 for a flexible base
+    (the half-wing about midspan), as in the articulated and coupled models."""
+    if not isinstance(wing, Wing) or wing.L_hat <= 0:
+        raise ValueError(f"wing = {wing!r} has no hinge; the allowed designs are spanwise wings "
+                         "with L_r/L in (0, 1)")
+    return wing.L_f / 2 if wing.family == "flexible_tips" else wing.L / 2
+
+
+def added_inertia(wing: Wing) -> float:
+    """The air's added inertia of one moving pane about its hinge (kg m^2), m_a W l^3 / 3 with
+    l = :func:`pane_length` and m_a the strip estimate
+    (:func:`flexwing.models.coupled.strip_added_mass`): the coupled model's ``added_mass``
+    option, per pane."""
+    from flexwing.models.coupled import strip_added_mass
+
+    return strip_added_mass(wing.paper) * wing.W * pane_length(wing) ** 3 / 3
+
+
+def air_effect(wing: Wing) -> dict:
+    """How the air's added mass changes a wing's hinge as flown: {"in vacuo": flight_hinge,
+    "with air added mass": flight_hinge(added_mass=True), "frequency ratio", "added / pane
+    inertia"}. Frequency and damping ratio both scale as sqrt(I_x / (I_x + I_a))."""
+    vac, air = flight_hinge(wing), flight_hinge(wing, added_mass=True)
+    return {"in vacuo": vac, "with air added mass": air,
+            "frequency ratio": air["f_hinge (Hz)"] / vac["f_hinge (Hz)"],
+            "added / pane inertia": added_inertia(wing) / float(wing.I_x)}
+
+
+def flight_hinge(wing: Wing, added_mass: bool = False) -> dict:
     """Frequency and damping ratio of a wing's hinge *as flown* in the articulated model.
 
     The stiffness section's one-hinge model clamps one sheet of length L_hat and lets it ring
@@ -126,11 +156,15 @@ def flight_hinge(wing: Wing) -> dict:
     flexible base carries its rigid outer part (``Wing.I_x``, the half-wing about midspan), so
     its I_x is larger, its frequency lower and its damping ratio smaller; the tips' pane is the
     lone sheet, at the flight's sheet density (``Wing.rho_eff``, the measured mass).
-    Returns {"f_hinge (Hz)", "damping ratio"} of (I_x, K, k_s) = (wing.I_x, wing.K, wing.k_s).
+    Returns {"f_hinge (Hz)", "damping ratio"} of (I_x, K, k_s) = (wing.I_x, wing.K, wing.k_s);
+    ``added_mass=True`` adds the pane's air added inertia (:func:`added_inertia`) to I_x.
     """
     if not isinstance(wing, Wing) or wing.L_hat <= 0:
         raise ValueError(f"wing = {wing!r} has no hinge; the allowed designs are spanwise wings "
                          "with L_r/L in (0, 1)")
-    p = one_hinge.Params(float(wing.I_x), float(wing.K), float(wing.k_s))
+    if not isinstance(added_mass, bool):
+        raise ValueError(f"added_mass = {added_mass!r}; the allowed values are True, False")
+    I_x = float(wing.I_x) + (added_inertia(wing) if added_mass else 0.0)
+    p = one_hinge.Params(I_x, float(wing.K), float(wing.k_s))
     return {"f_hinge (Hz)": one_hinge.natural_frequency(p) / (2 * math.pi),
             "damping ratio": one_hinge.damping_ratio(p)}

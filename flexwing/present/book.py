@@ -211,6 +211,24 @@ def chapter_claims(chapter: str, score=None):
     return mine[mine["role"] == "claim"], used
 
 
+def fold_summary() -> dict:
+    """Where a flexible base's hinge folds, for the buckling finding
+    (:func:`flexwing.present.findings.fold_clause`): the largest L_r/L of the grid that folds
+    in the flights of the paper's model, the centre-of-mass variant, the coupled model and the
+    derived variant, and the largest L_r/L at which the centre-of-mass (free-body) divergence
+    threshold is exceeded at the top of the measured tumbling rate (0 when none)."""
+    from flexwing import studies
+    from flexwing.derive import scaling
+    from flexwing.paper.constants import PAPER
+
+    flight = {m: studies.paper.fold_threshold("flexible_base", m)
+              for m in ("printed", "centre-of-mass", "derived")}
+    flight["coupled"] = studies.coupled.fold_threshold("flexible_base")
+    free = scaling.fold_range(lambda x: scaling.divergence_threshold_free("flexible_base", x),
+                              PAPER.scaling.Omega_max)
+    return {"flight": flight, "free body": free[1] if free else 0.0}
+
+
 def finding_box(chapter: str):
     """The box under a chapter's title: what the paper claims there, what flexwing finds (the
     chapter's findings of :mod:`flexwing.present.findings`, with their figures and tables),
@@ -224,11 +242,7 @@ def finding_box(chapter: str):
     counts = {k: v for k, v in counts.items() if v}
     links = [f"{{numref}}`Table %s <{lab}>`" for lab in tables]
     links.append("every row with its quote in {doc}`scorecard`")
-    fold = None
-    if chapter == "scaling":
-        from flexwing import studies
-
-        fold = studies.paper.fold_threshold("flexible_base")
+    fold = fold_summary() if chapter == "scaling" else None
     moved = None
     if chapter == "coupled":  # which of its verdicts the model's open choices move
         moved = findings.moved_by_choice(claims.load_sensitivity())

@@ -186,13 +186,46 @@ def bending_direction(r: Rows) -> Finding:
         "fig-bending-direction", "Spanwise flexibility, which way do they bend", chapter='spanwise')
 
 
-def buckling(r: Rows, fold_below: float | None = None) -> Finding:
+#: The models whose flights the buckling finding asks whether a base hinge folds, in the
+#: order the finding names them: the paper's model, the consistent ones, then the variant.
+FOLD_WORDS = {"printed": "the paper's model (printed hinge terms)",
+              "centre-of-mass": "the centre-of-mass variant",
+              "coupled": "the coupled model",
+              "derived": "flexwing's derived hinge-on-axis variant"}
+
+
+def join_words(words: list) -> str:
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def fold_clause(folds: dict) -> str:
+    """What the models say of a folding base hinge: ``folds`` = {"flight": {model (a key of
+    ``FOLD_WORDS``): largest L_r/L whose hinge folds in flight, 0 when none does},
+    "free body": largest L_r/L at which the centre-of-mass (free-body) divergence threshold
+    is exceeded at the top of the measured tumbling rate, 0 when none}."""
+    flight = folds["flight"]
+    none = [FOLD_WORDS[m] for m in FOLD_WORDS if m in flight and flight[m] <= 0]
+    some = [(FOLD_WORDS[m], flight[m]) for m in FOLD_WORDS if m in flight and flight[m] > 0]
+    parts = []
+    if none:
+        parts.append(f"in flight no flexible-base hinge folds in {join_words(none)}")
+    free = folds.get("free body", 0.0)
+    parts.append("about the centre of mass (the free-body threshold) "
+                 + (f"only bases below $L_r/L$ ≈ {free:.2g} would fold at the top of the "
+                    f"measured tumbling rate" if free > 0 else
+                    "no base would fold at the top of the measured tumbling rate"))
+    for name, thr in some:
+        parts.append(f"{name} folds every base up to $L_r/L$ = {thr:.3g}"
+                     + (", which follows from its taking the hinge to sit on the spin axis"
+                        if "hinge-on-axis" in name else ""))
+    return "; ".join(parts)
+
+
+def buckling(r: Rows, folds: dict | None = None) -> Finding:
+    """The buckling finding; ``folds`` (:func:`fold_clause`), when given, adds what each
+    model's flights and the centre-of-mass threshold say of a folding base hinge."""
     nb = r.value("scaling.buckling")
-    fold = ""
-    if fold_below is not None and fold_below > 0:
-        fold = (f"; only flexwing's derived hinge-on-axis variant folds a flexible base "
-                f"(below $L_r/L$ ≈ {fold_below:.2f}), which neither the printed hinge terms "
-                f"nor the coupled model do")
+    fold = f"; {fold_clause(folds)}" if folds else ""
     return Finding(
         f"By the paper's measure no wing is near inertial buckling: the largest "
         f"$(F_c/F_e)^{{1/4}}$ is {nb:.2f}, {'below' if nb < 4.73 else 'above'} the threshold "
@@ -365,9 +398,9 @@ USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.r
             "ext.central.flexibility_calibrated")
 
 
-def _call(f, rows: Rows, fold_below: float | None, load_moved: list | None = None):
+def _call(f, rows: Rows, folds: dict | None, load_moved: list | None = None):
     if f is buckling:
-        return f(rows, fold_below)
+        return f(rows, folds)
     return f(rows, load_moved) if f is coupled_model else f(rows)
 
 
@@ -401,16 +434,16 @@ def counts_sentence(score: pd.DataFrame) -> str:
         f"own model misses too)" + (f"; and {tail}" if tail else "") + ".")
 
 
-def findings(score: pd.DataFrame, fold_below: float | None = None,
+def findings(score: pd.DataFrame, folds: dict | None = None,
              load_moved: list | None = None) -> list[Finding]:
     """Every front-page finding, most important first, built from ``score`` (the output of
-    ``claims.evaluate()``) and, for the buckling finding, ``fold_below``: the L_r/L below which
-    a flexible base's hinge folds in flexwing's derived-terms variant
-    (``studies.paper.fold_threshold(..., "derived")``), when given; the finding attributes it to
-    that variant; and, for the coupled model's finding, ``load_moved`` (:func:`moved_by_choice`
-    of ``claims.load_sensitivity()``), when given."""
+    ``claims.evaluate()``) and, for the buckling finding, ``folds`` (:func:`fold_clause`;
+    ``flexwing.present.book.fold_summary()``), when given: where a flexible base's hinge folds
+    in each model's flights, each fold attributed to its model; and, for the coupled model's
+    finding, ``load_moved`` (:func:`moved_by_choice` of ``claims.load_sensitivity()``), when
+    given."""
     rows = Rows(score)
-    return [_call(f, rows, fold_below, load_moved) for f in FINDINGS]
+    return [_call(f, rows, folds, load_moved) for f in FINDINGS]
 
 
 def moved_by_choice(table: pd.DataFrame) -> list:
@@ -424,11 +457,11 @@ def moved_by_choice(table: pd.DataFrame) -> list:
     return [c for c, m in zip(table["claim"], moved, strict=True) if m]
 
 
-def markdown(score: pd.DataFrame, fold_below: float | None = None,
+def markdown(score: pd.DataFrame, folds: dict | None = None,
              load_moved: list | None = None) -> str:
     """The findings as a numbered MyST list, each linked to the section that shows it."""
     out = []
-    for k, f in enumerate(findings(score, fold_below, load_moved), 1):
+    for k, f in enumerate(findings(score, folds, load_moved), 1):
         out.append(f"{k}. {f.text} → {_link(f)}")
     return "\n".join(out)
 
@@ -693,16 +726,16 @@ CHAPTERS: dict[str, Chapter] = {
 
 
 def chapter_findings(score: pd.DataFrame, chapter: str,
-                     fold_below: float | None = None,
+                     folds: dict | None = None,
                      load_moved: list | None = None) -> list[Finding]:
     """The findings of ``chapter`` (front-page ones first, in their order)."""
     rows = Rows(score)
-    return [f for f in (_call(g, rows, fold_below, load_moved) for g in FINDINGS + CHAPTER_ONLY)
+    return [f for f in (_call(g, rows, folds, load_moved) for g in FINDINGS + CHAPTER_ONLY)
             if f.chapter == chapter]
 
 
 def box_markdown(score: pd.DataFrame, chapter: str, counts: dict[str, int] | None = None,
-                 fold_below: float | None = None, evidence: str = "",
+                 folds: dict | None = None, evidence: str = "",
                  load_moved: list | None = None) -> str:
     """The body of a chapter's finding box (MyST): the paper's claim, what flexwing finds
     (its findings, each linked to its figure or table), the verdict counts of the chapter's
@@ -712,7 +745,7 @@ def box_markdown(score: pd.DataFrame, chapter: str, counts: dict[str, int] | Non
                        f"{', '.join(CHAPTERS)}")
     spec, rows = CHAPTERS[chapter], Rows(score)
     found = [f"- {f.text} → {_link(f, where=False)}"
-             for f in chapter_findings(score, chapter, fold_below, load_moved)]
+             for f in chapter_findings(score, chapter, folds, load_moved)]
     tally = ""
     if counts:
         n = sum(counts.values())

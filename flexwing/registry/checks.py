@@ -431,6 +431,8 @@ def window_periods_sensitivity() -> dict:
     out = {}
     L_named = quoted.value("s_stiff.L_long") * 1e-3
     out["L_f/2 = 57.5 mm, cantilever frequency"] = T * stiffness.beam_frequency(L_named)
+    out["L_f/2 = 57.5 mm, with air added mass"] = T * stiffness.hinge_frequency(
+        L_named, added_mass=True)
     for r in SPANWISE_TESTED:
         L_hat = designs.flexible_tips(r).L_hat
         out[f"Table 1 tips L_r/L = {r:g} (L_f/2 = {L_hat * 1e3:.1f} mm)"] = (
@@ -476,10 +478,22 @@ def tumbling_fraction(model: str = "paper") -> float:
     return float(((df["status"] == "ok") & (turned >= MIN_HALF_TURNS)).mean())
 
 
-def measured_ranges_fraction(quantity: str | None = None) -> float:
+def coupled_row(family: str, ratio: float) -> dict:
+    """The coupled sweep's row of one design of the grid (the coupled model's
+    ``studies.paper.spanwise_row``): range from H, terminal beta, V, Omega of the long fall."""
+    df = studies.coupled.sweep(family)
+    i = int((df["ratio"] - ratio).abs().idxmin())
+    if abs(df["ratio"].iloc[i] - ratio) > 1e-9:
+        raise ValueError(f"ratio = {ratio!r} is not on the spanwise grid "
+                         f"{studies.coupled.GRID}")
+    return df.iloc[i].to_dict()
+
+
+def measured_ranges_fraction(quantity: str | None = None, model: str = "paper") -> float:
     """Fraction of the tumbling Table 1 designs whose beta, V and Omega (or only
-    ``quantity``) lie inside the ranges the paper measured over its wings."""
-    df = _table1_rows()
+    ``quantity``) lie inside the ranges the paper measured over its wings, under ``model``
+    for the spanwise designs (``CHECK_MODELS``; the chordwise ones fly the rigid model)."""
+    df = _table1_rows(model)
     df = df[df["status"] == "ok"]
     keys = {"beta": "flight.beta", "V": "flight.V", "Omega": "flight.Omega"}
     inside = np.ones(len(df), bool)
@@ -490,8 +504,8 @@ def measured_ranges_fraction(quantity: str | None = None) -> float:
     return float(inside.mean()) if len(df) else math.nan
 
 
-def measured_ranges_sensitivity() -> dict:
-    return {f"{q} alone": measured_ranges_fraction(q) for q in ("beta", "V", "Omega")}
+def measured_ranges_sensitivity(model: str = "paper") -> dict:
+    return {f"{q} alone": measured_ranges_fraction(q, model) for q in ("beta", "V", "Omega")}
 
 
 def flapping_amplitude_min(model: str = "paper") -> float:
