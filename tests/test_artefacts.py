@@ -54,7 +54,7 @@ BEHAVIOURS = {
         _coupled_base_beats_control),
     "a flexible base bends up": (r"base(?:[^.]|\.\d)*(points|bends?) \*?up\b|\bcup\b[^.]*base",
                                  _coupled_base_bends_up),
-    "a wing flies backwards": (r"backwards?\b|negative range|behind (its|the) release",
+    "a wing flies backwards": (r"backwards?\b|negative range|behind (its|the|their) release",
                                _coupled_flies_backwards),
 }
 
