@@ -310,3 +310,13 @@ def test_the_front_pages_first_screen_follows_the_verdicts():
     out = findings.in_short(moved)
     assert "has a wing beat the control (**differs**)" in out
     assert "unlike the paper's own model" in out and "unlike" not in text
+
+
+def test_a_verdict_that_turns_at_twice_its_threshold_says_so():
+    rows = fixture(**{"chord.beta_equal": (2.2, "differs")})
+    rows["verdict at double"] = rows["verdict"]
+    text = findings.chordwise(findings.Rows(rows)).text
+    assert "spread 2.2° against the 2°" in text and "twice" not in text
+    rows.loc[rows["id"] == "chord.beta_equal", "verdict at double"] = "reproduced"
+    text = findings.chordwise(findings.Rows(rows)).text
+    assert "allows, **differs**; **reproduced** at twice that)" in text

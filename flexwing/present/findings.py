@@ -246,9 +246,13 @@ def chordwise(r: Rows) -> Finding:
     trend = ("shorten the flight steadily as the moment of inertia grows"
              if r.holds("chord.monotonic_edges") else
              "do not shorten the flight steadily as the moment of inertia grows")
+    v_eq = r.verdict("chord.beta_equal")
+    near = ("; **reproduced** at twice that" if v_eq == "differs"
+            and r("chord.beta_equal").get("verdict at double") == "reproduced" else "")
     return Finding(
         f"Moving mass along the chord leaves the terminal descent angle nearly unchanged (spread "
-        f"{spread:.1f}°, {verdict_words(r.verdict('chord.beta_equal'))}) but at {mean:.1f}° "
+        f"{spread:.1f}° against the 2° the paper's '43 ± 1°' allows, {verdict_words(v_eq)}"
+        f"{near}) but at {mean:.1f}° "
         f"rather than 43 ± 1° ({verdict_words(r.verdict('chord.beta_value'))}); thick edges "
         f"{trend} ({verdict_words(r.verdict('chord.monotonic_edges'))}).", "tbl-chord-claims",
         "Chordwise mass layout", chapter='chordwise')
