@@ -3,6 +3,7 @@ sentences are built from the values and verdicts (a changed value or verdict rew
 missing row is an error, and only claim rows count as reproduced / differs / needs data."""
 
 import json
+import math
 import re
 
 import pandas as pd
@@ -363,3 +364,16 @@ def test_a_verdict_that_turns_at_twice_its_threshold_says_so():
     rows.loc[rows["id"] == "chord.beta_equal", "verdict at double"] = "reproduced"
     text = findings.chordwise(findings.Rows(rows)).text
     assert "allows, **differs**; **reproduced** at twice that)" in text
+
+
+def test_pages_print_values_as_the_committed_scorecard_rounds_them():
+    """A value below the row's numerical quantum (a gain of 6e-6 % on a ±1.5 point tolerance)
+    is printed as the committed scorecard records it, not with digits of integration noise."""
+    row = {"id": "flight.improvement", "flexwing": 5.619e-6}
+    assert scorecard.shown_value(row) == 0.0
+    assert scorecard.shown_value({"id": "flight.improvement", "flexwing": 12.345}) == 12.3
+    assert scorecard.shown_value({"id": "no.such.row", "flexwing": 1.23456}) == 1.23456
+    assert scorecard.shown_value({"id": "flight.improvement", "flexwing": math.nan}) is None
+    score = claims.evaluate()
+    html = scorecard.tool_html(score[score["id"] == "flight.improvement"])
+    assert "5.619" not in html and "10⁻⁶" not in html

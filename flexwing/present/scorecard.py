@@ -21,6 +21,7 @@ import pandas as pd
 
 from flexwing.base.formatting import clean_frame, fmt
 from flexwing.derive import panes
+from flexwing.registry import claims as _claims
 from flexwing.registry.claims import counts_by_kind, counts_by_root, section_words
 
 BOOK = Path(__file__).resolve().parents[2] / "book"
@@ -121,6 +122,26 @@ def _num(x) -> str:
         return "—"
 
     return fmt(x, sig=4, strip=True)
+
+
+def shown_value(row):
+    """flexwing's value of a scorecard row as the pages print it: rounded as the committed
+    scorecard rounds it (:func:`flexwing.registry.claims.scorecard_value`, to a thousandth of
+    the row's tolerance, three significant digits), so that no page prints a digit below the
+    numerical noise that ``make perturb`` does not check (a range ratio equal to 1 to 1e-6 is
+    printed 1, not 1.000001). A row the registry does not hold is printed as computed."""
+    v = row["flexwing"]
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return None
+    try:
+        c = _claims.get(row["id"])
+    except (KeyError, ValueError):
+        return v
+    text = _claims.scorecard_value(c, v)
+    try:
+        return float(text)
+    except ValueError:  # an estimate printed with its uncertainty
+        return text or None
 
 
 def _unit(u: str) -> str:
@@ -247,11 +268,11 @@ def table_markdown(score: pd.DataFrame, roles=("claim",), see: bool = True,
         fw = formula_words(row)
         if fw:
             paper = "printed form"
-            flex = f"{_num(row['flexwing'])} (ratio)"
+            flex = f"{_num(shown_value(row))} (ratio)"
             claim = f"{row['quote']}. *Checked*: {fw}."
         else:
             paper = f"{row['paper']}{unit}"
-            flex = f"{_num(row['flexwing'])}{unit}" if row["flexwing"] is not None and not (
+            flex = f"{_num(shown_value(row))}{unit}" if row["flexwing"] is not None and not (
                 isinstance(row["flexwing"], float) and math.isnan(row["flexwing"])) else "—"
             claim = row["quote"] + _compared(row["unit"])
         origin = "" if row["origin"] == "paper" else f" (flexwing's {row['origin']})"
@@ -530,13 +551,13 @@ def tool_frame(score: pd.DataFrame) -> pd.DataFrame:
         unit = _unit(row["unit"])
         fw = formula_words(row)
         if fw:
-            paper, flex = "printed form", f"{_num(row['flexwing'])} (ratio)"
+            paper, flex = "printed form", f"{_num(shown_value(row))} (ratio)"
             claim = f"{row['quote']}. Checked: {fw}."
         else:
             paper = f"{row['paper']}{unit}"
             missing = row["flexwing"] is None or (isinstance(row["flexwing"], float)
                                                   and math.isnan(row["flexwing"]))
-            flex = "—" if missing else f"{_num(row['flexwing'])}{unit}"
+            flex = "—" if missing else f"{_num(shown_value(row))}{unit}"
             claim = row["quote"] + ("" if _simple_unit(row["unit"]) or row["unit"] in ("1", "")
                                     else f". Compared: {row['unit']}.")
         notes = [html.escape(row["where"])]
