@@ -157,7 +157,7 @@ def calibration_rows() -> list:
     length and its effective samples."""
     import numpy as np
 
-    from flexwing.studies import bands
+    from flexwing.studies import added_mass, bands
     from flexwing.studies import calibration as cal
 
     u0 = np.zeros(len(cal.PARAMETERS))
@@ -177,6 +177,10 @@ def calibration_rows() -> list:
             tv = once(cal.variants)
             tb = {k: once(lambda k=k: bands.flights(k)) for k in ("spanwise", "chordwise")}
             nb = {k: len(bands.flights(k)) for k in tb}
+            tr = once(added_mass.refit)
+            refit = added_mass.refit()
+            tf = once(added_mass.refit_flights)
+            n_rf = len(added_mass.refit_flights())
         finally:
             if old is None:
                 os.environ.pop("FLEXWING_CACHE", None)
@@ -208,6 +212,20 @@ def calibration_rows() -> list:
     rows.append(entry("calibration and bands together (cold book's added time)",
                       (total, tc[1] + tp[1] + tv[1] + sum(t[1] for t in tb.values())), None,
                       note="budget of #24: <= 30 s on 2 cores"))
+    n_r = len(refit["design"]) + cal.N_DRAWS
+    rs = refit["summary"]
+    rows.append(entry("added-mass refit: design flights, chains, flown draws, all cores", tr,
+                      None, note=f"{n_r} flights ({n_r / tr[0]:.0f} per second); chain "
+                                 f"{cal.N_WALKERS} walkers x {cal.N_STEPS} steps, tau "
+                                 f"{np.max(rs['tau']):.0f} steps, effective samples "
+                                 f">= {np.min(rs['ess']):.0f}"))
+    n_flown = n_rf - n_rf // (len(added_mass.designs.CHORDWISE) * len(bands.CHORD_GRID))
+    rows.append(entry("added-mass refit: out-of-sample chordwise flights, all cores", tf, None,
+                      note=f"{n_flown} flights ({n_flown / max(tf[1], 1e-9):.0f} per CPU "
+                           "second)"))
+    rows.append(entry("added-mass refit and its test together (cold book's added time)",
+                      (tr[0] + tf[0], tr[1] + tf[1]), None,
+                      note="budget of #24 item 3: <= 30 s of CPU"))
     for r in rows[1:]:
         print(f"{r['name']}: {_fmt(r['seconds'])}; {r['note']}", flush=True)
     return rows

@@ -175,7 +175,7 @@ def _figure_functions(module):
             and not name.endswith("_table")}
 
 
-AM_FIGURES = ["control_comparison", "k_normal_figure", "transients_figure", "regime_figure"]
+AM_FIGURES = ["control_comparison", "transients_figure", "regime_figure"]
 COUPLED_FIGURES = ["performance", "trajectories", "flapping", "shapes", "swing"]
 
 

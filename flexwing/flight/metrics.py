@@ -159,7 +159,8 @@ def terminal(df: pd.DataFrame, W: float, V_g: float, n_last: int = 6) -> dict:
     """Terminal beta (deg), V (m/s), Omega (rad/s), St over the phase-locked window of the last
     ``n_last`` half-turns of the flight (see the module docstring); ``beta_spread`` is the
     range of the one-half-turn descent angles inside the window (how periodic it is) and
-    ``glide_intercept`` the depth at x = 0 of the terminal glide line."""
+    ``glide_intercept`` the depth at x = 0 of the terminal glide line (whichever way the wing
+    glides: it uses |x|)."""
     a = _series(df)
     w = _window(a, n_last, None)
     ends = np.linspace(w["t1"] - (n_last - 1) * (w["t1"] - w["t0"]) / n_last, w["t1"], n_last)
@@ -170,7 +171,8 @@ def terminal(df: pd.DataFrame, W: float, V_g: float, n_last: int = 6) -> dict:
         "Omega": w["Omega"],
         "St": w["Omega"] * W / (2 * math.pi * V_g),
         "beta_spread": float(max(betas) - min(betas)),
-        "glide_intercept": float(w["z_mean"] + w["x_mean"] * math.tan(math.radians(w["beta"]))),
+        "glide_intercept": float(w["z_mean"]
+                                 + abs(w["x_mean"]) * math.tan(math.radians(w["beta"]))),
     }
 
 

@@ -8,8 +8,6 @@ below the axes, labels in words with units). Quoted numbers are drawn as the pap
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pandas as pd
 from matplotlib.ticker import NullFormatter
@@ -21,7 +19,6 @@ from flexwing.paper import designs, quoted
 from flexwing.present.figures import (
     FAMILY_WORDS,
     ISTAR_LABEL,
-    QUOTED_STYLE,
     T_LABEL,
     figure,
     legend_below,
@@ -34,21 +31,30 @@ RIGID_COLOR = "0.45"  # the paper's model
 PLATE_WORDS = {"ellipse": "elliptic plate", "rectangle": "rectangular plate"}
 
 
+#: The control-wing variants of :func:`control_comparison`: (variant, colour, line style).
+CONTROL_LINES = (("rigid", RIGID_COLOR, "-"), ("added_mass", "#fdae6b", "--"),
+                 ("refit_median", AM_COLOR, "-"))
+CONTROL_WORDS = {"rigid": "paper's model",
+                 "added_mass": "paper's coefficients + added mass (moment counted twice)",
+                 "refit_median": "refit: added mass, e = 0, posterior-median coefficients"}
+
+
 def control_comparison():
-    """The control wing with and without added mass: descent angle per half-turn and the
-    tumbling rate against time, over the first seconds of a long fall."""
+    """The control wing under the paper's model, with added mass on the paper's five
+    coefficients (the lift's moment counted twice) and under the refit's posterior-median
+    coefficients: descent angle per half-turn and tumbling rate against time."""
     beta_q = quoted.value("flight.control.beta")
     lo_O, hi_O = quoted.value("flight.Omega")
-    fig, axes = figure(4.2, ncols=2)
-    for variant, color, label in (("rigid", RIGID_COLOR, "paper's model"),
-                                  ("added_mass", AM_COLOR, "with added mass")):
+    fig, axes = figure(4.6, ncols=2)
+    for variant, color, ls in CONTROL_LINES:
+        label = CONTROL_WORDS[variant]
         f = studies.added_mass.control_long_flight(variant)
         ht = metrics.half_turns(f.df)
         s = studies.added_mass.control_summary(variant)
-        axes[0].step(ht["t1"], ht["beta"], where="post", color=color, label=label)
+        axes[0].step(ht["t1"], ht["beta"], where="post", color=color, ls=ls, label=label)
         axes[0].axvline(s["transient"], color=color, ls=":", lw=1)
         df = f.df[f.df["t"] <= 2.5]
-        axes[1].plot(df["t"], np.abs(df["thetadot"]), color=color, lw=1.2, label=label)
+        axes[1].plot(df["t"], np.abs(df["thetadot"]), color=color, ls=ls, lw=1.2, label=label)
     axes[0].plot([], [], color="0.3", ls=":", lw=1, label="end of the transient")
     axes[0].axhline(beta_q, color="k", ls="--", lw=1,
                     label=f"β = {beta_q:g}°, quoted in the text")
@@ -62,53 +68,43 @@ def control_comparison():
     axes[1].set_xlabel(T_LABEL)
     axes[1].set_ylabel(r"tumbling rate $|\dot\theta|$ (rad/s)")
     axes[1].set_title("(b) tumbling rate")
-    return legend_below(fig, axes, ncol=2)
-
-
-def k_normal_figure():
-    """Terminal descent angle of the control against the multiple k_n of the 2-D normal
-    added mass, with the quoted 43 deg."""
-    df = studies.added_mass.k_normal_sweep()
-    beta_q = quoted.value("flight.control.beta")
-    k_match = studies.added_mass.k_normal_matching_beta()
-    fig, ax = figure(3.9)
-    ax.plot(df["k_n"], df["beta"], "o-", color=AM_COLOR, label="added-mass model")
-    ax.plot([0], [studies.added_mass.control_summary("rigid")["beta"]],
-            **QUOTED_STYLE | {"mec": RIGID_COLOR},
-            label="paper's model (no added mass)")
-    ax.axhline(beta_q, color="k", ls="--", lw=1, label=f"β = {beta_q:g}°, quoted in the text")
-    if math.isfinite(k_match):
-        ax.axvline(k_match, color="0.5", ls=":", lw=1)
-        ax.text(k_match, ax.get_ylim()[0] + 1, f" $k_n$ = {k_match:.2f}")
-    ax.set_xlabel(r"normal added mass, multiple $k_n$ of $\rho\pi W^2 L/4$")
-    ax.set_ylabel("terminal descent angle β (deg)")
-    return legend_below(fig, ax, ncol=2)
+    return legend_below(fig, axes, ncol=1)
 
 
 def transients_figure():
-    """Fig. 6(c) with and without added mass: transient against I*, with the scaling laws."""
+    """Fig. 6(c) out of sample, one panel per chordwise family: the transient against I* under
+    the paper's model with the paper's coefficients (points), the 95 % bands of the calibrated
+    paper's model and of the refit (median line), and the two scaling laws."""
+    from flexwing.studies import bands
+
     tl = scaling.evaluate(scaling.derive_tau_linear().result)
     ta = scaling.derive_tau_angular().result
-    fig, ax = figure(4.6)
-    frames = (("paper's model", studies.paper.chordwise_all(), "o", RIGID_COLOR),
-              ("with added mass", studies.added_mass.chordwise_sweeps("added_mass"), "s", AM_COLOR))
-    xmax = 1.0
-    for label, df, marker, color in frames:
-        d = df[df["status"] == "ok"]
-        xmax = max(xmax, float(d["I_star"].max()))
-        for fam in designs.CHORDWISE:
-            e = d[d["family"] == fam]
-            ax.plot(e["I_star"], e["transient"], marker, ms=4, color=color,
-                    mfc=color if fam == "thick_edges" else "white",
-                    label=f"{label}: {FAMILY_WORDS[fam]}")
-    xs = np.linspace(0, 1.1 * xmax, 100)
-    ax.plot(xs, [tl] * len(xs), color="k", lw=1, label=r"$\tau_\mathrm{linear}$ (scaling law)")
-    ax.plot(xs, [scaling.evaluate(ta, **{"I^*": x}) for x in xs], color="k", ls="--", lw=1,
-            label=r"$\tau_\mathrm{angular}$ (scaling law)")
-    ax.set_xlabel(ISTAR_LABEL + ", flexwing's")
-    ax.set_ylabel("transient duration (s)")
-    ax.set_ylim(0, None)
-    return legend_below(fig, ax, ncol=2)
+    line = studies.paper.chordwise_all()
+    line = line[line["status"] == "ok"]
+    rigid_band = bands.band_of(bands.flights("chordwise"), "transient")
+    refit_band = bands.band_of(studies.added_mass.refit_flights(), "transient")
+    fig, axes = figure(4.8, ncols=2, sharey=True)
+    xmax = max(1.0, float(line["I_star"].max()))
+    for ax, fam, tag in zip(axes, designs.CHORDWISE, "ab", strict=True):
+        e = line[line["family"] == fam]
+        ax.plot(e["I_star"], e["transient"], "o", ms=4, color=RIGID_COLOR, mfc="white",
+                label="paper's model, paper's coefficients")
+        for b, color, label in ((rigid_band, RIGID_COLOR, "paper's model, calibrated"),
+                                (refit_band, AM_COLOR, "refit (added mass, e = 0)")):
+            d = b[b["family"] == fam].sort_values("I_star")
+            ax.fill_between(d["I_star"], d["low"], d["high"], color=color, alpha=0.25, lw=0,
+                            zorder=0, label=f"{label}: 95 % band")
+            ax.plot(d["I_star"], d["median"], color=color, lw=1.4, label=f"{label}: median")
+        xs = np.linspace(0, 1.05 * xmax, 100)
+        ax.plot(xs, [tl] * len(xs), color="k", lw=1,
+                label=r"$\tau_\mathrm{linear}$ (scaling law)")
+        ax.plot(xs, [scaling.evaluate(ta, **{"I^*": x}) for x in xs], color="k", ls="--", lw=1,
+                label=r"$\tau_\mathrm{angular}$ (scaling law)")
+        ax.set_xlabel(ISTAR_LABEL + ", flexwing's")
+        ax.set_title(f"({tag}) {FAMILY_WORDS[fam]}")
+        ax.set_ylim(0, None)
+    axes[0].set_ylabel("transient duration (s)")
+    return legend_below(fig, axes, ncol=2)
 
 
 def regime_figure():

@@ -305,13 +305,17 @@ def tunnel_flutter(r: Rows) -> Finding:
 
 
 def added_mass(r: Rows) -> Finding:
-    b, x = r.value("ext.added_mass.control.beta"), r.value("ext.added_mass.control.range")
+    b, tau = r.value("ext.added_mass.control.beta"), r.value("ext.added_mass.tau_linear")
+    share = r.value("ext.added_mass.chordwise_tumble")
     return Finding(
-        f"With added mass (an extension) the control wing descends at β = {b:.1f}° and lands "
-        f"{x:.2f} m away, against the measured 43° and 1 m "
-        f"({verdict_words(r.verdict('ext.added_mass.control.beta'))}, "
-        f"{verdict_words(r.verdict('ext.added_mass.control.range'))}): the paper's five "
-        f"coefficients were fitted to a model without it.",
+        f"Refitted to the control's measurements without counting the lift's moment twice "
+        f"(added mass, no separate centre-of-pressure torque; an extension), the plate reaches "
+        f"the measured angle (β = {b:.0f}°, fitted), but out of sample its chordwise transients "
+        f"level off at τ₀ = {tau:g} s against the scaling law's "
+        f"{r('ext.added_mass.tau_linear')['paper']} s "
+        f"({verdict_words(r.verdict('ext.added_mass.tau_linear'))}) and "
+        f"{100 * share:.0f} % of the chordwise band-grid wings tumble: added mass does not "
+        f"close the transient discrepancy.",
         "tbl-am-claims", "Added mass", chapter="added_mass")
 
 
@@ -358,7 +362,8 @@ USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.r
             "table1.I_star", "design.Cy_formula", "table1.Cy", "chord.beta_equal",
             "chord.beta_value", "chord.monotonic_edges", "s_chord.transition",
             "main.transition", "s_stiff.K_h", "coupled.no_outperform", "tunnel.flutter_faster",
-            "ext.added_mass.control.beta", "ext.added_mass.control.range",
+            "ext.added_mass.control.beta", "ext.added_mass.tau_linear",
+            "ext.added_mass.chordwise_tumble",
             "flight.tips075.gain", "span.significant_decrease", "ext.central.flutter_in_flight",
             "ext.central.flexibility_coupled", "ext.central.extension_top",
             "ext.central.resolution", "ext.central.layout_alone",
@@ -686,9 +691,11 @@ CHAPTERS: dict[str, Chapter] = {
         lambda r: ("Nothing directly: this chapter asks what the control-wing and chordwise "
                    "results become when the plate carries the air it accelerates, as in the "
                    "Andersen–Pesavento–Wang model."),
-        lambda r: ("An extension checked against a public implementation of the published "
-                   "equations; the paper's coefficients were fitted without added mass, so a "
-                   "difference here is no verdict on the paper's model.")),
+        lambda r: ("An extension: the added-mass plate is refitted to the control's "
+                   "measurements without the paper's separate centre-of-pressure torque, and "
+                   "checked against a public MATLAB implementation of APW's equations and a "
+                   "transcription of APW's paper, not against the paper itself; a difference "
+                   "here is no verdict on the paper's model.")),
 }
 
 

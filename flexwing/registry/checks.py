@@ -33,6 +33,7 @@ import pandas as pd
 from scipy.optimize import brentq
 
 from flexwing import studies
+from flexwing.base import validate
 from flexwing.base.cache import persistent
 from flexwing.flight import integration, metrics, release, simulate
 from flexwing.models import stiffness
@@ -816,9 +817,12 @@ BAND_HOLDS = 0.975
 
 
 @functools.cache
-def band_trends() -> pd.DataFrame:
+def band_trends(model: str = "rigid") -> pd.DataFrame:
     """Each of ``BAND_TRENDS`` under the paper's coefficients (on the band grid; the registry
-    row gives the verdict on the full grid) and under the calibrated posterior: the weighted
+    row gives the verdict on the full grid) and under the calibrated posterior (``model``
+    "rigid": the paper's model and the calibration chapter's; "refit": the chordwise trends
+    under the refitted added-mass model, :func:`flexwing.studies.added_mass.refit_flights`,
+    against the same paper-coefficient verdicts): the weighted
     share of the flown draws whose own measure gives the paper-coefficient verdict, and the
     measure's weighted 2.5 / 50 / 97.5 % quantiles over the draws (a draw with no flying
     design of the family has no measure and counts with the share that does not; a sign
@@ -827,9 +831,12 @@ def band_trends() -> pd.DataFrame:
     "uncertain at 95 %"."""
     from flexwing.studies import bands, calibration
 
+    validate.choice("model", model, ("rigid", "refit"))
     rows = []
     for text, row_id, kind, measure, test in BAND_TRENDS:
-        fl = bands.flights(kind)
+        if model == "refit" and kind != "chordwise":
+            continue
+        fl = bands.flights(kind) if model == "rigid" else studies.added_mass.refit_flights()
         paper_value = measure(_paper_band_table(kind))
         paper_ok = bool(test(paper_value))
         vals, ws = [], []

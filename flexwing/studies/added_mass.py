@@ -4,9 +4,11 @@ claims registry and the tests. Expensive ones are cached on disk
 
 Two groups:
 
-* **the paper's wings** with and without added mass: the control wing's terminal flight and
-  transient, the share of the descent-angle gap that added mass explains, the release height
-  inferred again, and the chordwise transients against the scaling laws;
+* **the paper's wings** with and without added mass: the control wing's terminal flight
+  under each named variant (``VARIANTS``), and the refit (``REFIT``): the added-mass plate
+  without the paper's centre-of-pressure torque, calibrated to the control's measurements by
+  :func:`flexwing.studies.calibration.calibrate`, then tested out of sample on what it was not
+  fitted to (the chordwise transients and ranges, each draw from its own release height);
 * **APW's plate** in APW's dimensionless variables, for the comparison with the public MATLAB
   implementation ``danielecertini90/freely_falling_plate`` (the peer). The peer's parameters,
   initial conditions and the periods its comments quote are in ``PEER_CASES``; the numbers
@@ -23,26 +25,28 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from flexwing.base import formatting, perturb
+from flexwing.base import formatting, perturb, validate
 from flexwing.base.cache import persistent
 from flexwing.base.compiled import jit
 from flexwing.derive import scaling
-from flexwing.flight import integration, metrics, release, simulate, sweeps
+from flexwing.flight import integration, metrics, simulate
 from flexwing.models import added_mass as am
-from flexwing.paper import designs, quoted
-from flexwing.paper.constants import APW
+from flexwing.paper import designs
+from flexwing.paper.constants import APW, PAPER
+from flexwing.studies import bands, calibration
 from flexwing.studies.paper import (
-    CHORDWISE_GRID,
     LONG_FALL,
     chordwise_all,
     transient_fit,
-    transition_in_flexwing_units,
 )
 
-#: Named model variants of the control-wing comparison: (model, model_options).
+#: Named model variants of the control-wing comparison: (model, model_options). Two fly the
+#: added-mass plate with other coefficients than the paper's (``VARIANT_AERO``).
 VARIANTS = {
     "rigid": ("rigid", None),
     "added_mass": ("added_mass", {}),
+    "no_lift_torque": ("added_mass", {}),
+    "refit_median": ("added_mass", {}),
     "no_rotary": ("added_mass", {"k_rotary": 0.0}),
     "rotary_only": ("added_mass", {"k_normal": 0.0, "k_tangential": 0.0}),
     "apw_forces": ("added_mass", {"forces": "apw"}),
@@ -51,13 +55,24 @@ VARIANTS = {
 }
 VARIANT_LABELS = {
     "rigid": "paper's model (no added mass)",
-    "added_mass": "paper's forces + added mass",
-    "no_rotary": "paper's forces + translational added mass only",
-    "rotary_only": "paper's forces + rotary added inertia only",
+    "added_mass": "paper's five coefficients + added mass (lift torque and Munk moment both "
+                  "counted)",
+    "no_lift_torque": "paper's coefficients + added mass, e = 0 (not refitted)",
+    "refit_median": "refit: added mass, e = 0, posterior-median coefficients",
+    "no_rotary": "paper's five coefficients + translational added mass only",
+    "rotary_only": "paper's five coefficients + rotary added inertia only",
     "apw_forces": "APW's forces + added mass",
     "apw_forces_no_added_mass": "APW's forces, no added mass",
 }
-K_NORMAL_GRID = (0.0, 0.25, 0.5, 0.75, 1.0)
+
+
+def _variant_aero(variant: str) -> dict | None:
+    """The coefficients a variant flies instead of the paper's (None: the paper's)."""
+    if variant == "no_lift_torque":
+        return {"e": 0.0}
+    if variant == "refit_median":
+        return refit_median()
+    return None
 
 
 def _fly_kwargs(variant: str, **extra) -> dict:
@@ -71,13 +86,12 @@ def _fly_kwargs(variant: str, **extra) -> dict:
 
 
 @persistent
-def control_long_flight(variant: str = "added_mass", k_normal: float | None = None):
-    """A long fall (``LONG_FALL``) of the control wing under ``variant``; ``k_normal``
-    overrides the normal added mass's multiple."""
+def control_long_flight(variant: str = "added_mass"):
+    """A long fall (``LONG_FALL``) of the control wing under ``variant``."""
     kw = _fly_kwargs(variant, H=LONG_FALL)
-    if k_normal is not None:
-        kw["model_options"] = dict(kw.get("model_options") or {}, k_normal=k_normal)
-    return simulate.fly(designs.control(), **kw)
+    aero = _variant_aero(variant)
+    paper = PAPER if aero is None else PAPER.with_aero(**aero)
+    return simulate.fly(designs.control(paper), paper=paper, **kw)
 
 
 def glide_intercept(df: pd.DataFrame, beta_deg: float, n_last: int = 6) -> float:
@@ -88,10 +102,10 @@ def glide_intercept(df: pd.DataFrame, beta_deg: float, n_last: int = 6) -> float
 
 
 @functools.cache
-def control_summary(variant: str = "added_mass", k_normal: float | None = None) -> dict:
+def control_summary(variant: str = "added_mass") -> dict:
     """Terminal beta (deg), V (m/s), Omega (rad/s), St, transient (s), glide intercept (m)
     and drift direction of the control wing under ``variant``."""
-    f = control_long_flight(variant, k_normal)
+    f = control_long_flight(variant)
     w = f.wing
     ht = metrics.half_turns(f.df)
     if len(ht) < 6:
@@ -115,86 +129,131 @@ def control_table() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def k_normal_sweep() -> pd.DataFrame:
-    """Terminal flight of the control with the normal added mass scaled by k_n."""
-    return pd.DataFrame([{"k_n": k, **control_summary("added_mass", k)}
-                         for k in K_NORMAL_GRID])
+# ------------------------------------------------------ the refit without double counting
+#: The added-mass model refitted (issue #24, item 3): the paper's force laws on the plate with
+#: the air's added mass (2-D strip theory, k_n = k_t = k_r = 1), without the paper's separate
+#: centre-of-pressure torque (e = 0), its four other coefficients calibrated to the control's
+#: measurements exactly as the paper's model is (:func:`flexwing.studies.calibration.calibrate`:
+#: same data, priors, emulator, sampler and seeds). Why this and not APW's force set: the
+#: lift torque -e W F_L and the Munk moment (m_t - m_n) u w are two accounts of one physics,
+#: the moment of the lift about mid-chord (for a thin plate in steady potential flow the Munk
+#: moment is exactly the lift acting at the quarter chord), so keeping both counts it twice;
+#: dropping e keeps every other law of the paper, so that the refit differs from the paper's
+#: calibrated model by added mass alone, and the comparison stays inside one coefficient family
+#: with the same priors. APW's forms were fitted to cards at Re ~ 10^3 and, with their own
+#: values, do not make the control tumble at all (``control_summary("apw_forces")``).
+REFIT = calibration.Model(
+    "added mass without the centre-of-pressure torque", "added_mass",
+    ("C_L", "C_R", "C_D", "mu"), fixed=(("e", 0.0),),
+    why="the Munk moment of added mass replaces the paper's lift torque, which stands for the "
+        "same physics; the four other coefficients are refitted")
 
 
-def beta_quoted() -> float:
-    return quoted.value("flight.control.beta")
+#: Every other flown draw of the refit flies the chordwise grid (24 of 48): 20 flights of 6 m a
+#: draw keep the refit and its test near 20 s of CPU (the budget of #24: 30 s); the printed
+#: quantiles carry the Monte Carlo error of that number of draws.
+REFIT_STRIDE = 2
 
 
-def beta_gap_explained() -> float:
-    """Share of the descent-angle gap (rigid minus quoted) that added mass removes:
-    (beta_rigid - beta_added) / (beta_rigid - 43 deg). 1 closes it; > 1 overshoots."""
-    b_r = control_summary("rigid")["beta"]
-    b_a = control_summary("added_mass")["beta"]
-    return (b_r - b_a) / (b_r - beta_quoted())
+def refit() -> dict:
+    """The calibration of :data:`REFIT` (cached by ``calibration.calibrate``)."""
+    return calibration.calibrate(model=REFIT)
 
 
-def k_normal_matching_beta() -> float:
-    """The multiple of the 2-D normal added mass at which the control's terminal beta equals
-    the quoted 43 deg (linear interpolation on ``K_NORMAL_GRID``; NaN if not bracketed)."""
-    df = k_normal_sweep()
-    k, b = df["k_n"].to_numpy(), df["beta"].to_numpy() - beta_quoted()
-    for i in range(len(k) - 1):
-        if b[i] == 0:
-            return float(k[i])
-        if b[i] * b[i + 1] < 0:
-            return float(k[i] - b[i] * (k[i + 1] - k[i]) / (b[i + 1] - b[i]))
-    return math.nan
+def refit_median() -> dict:
+    """The refit's posterior median of each coefficient, rounded to the digits its Monte Carlo
+    error supports (:func:`flexwing.studies.calibration.monte_carlo_error`), with e = 0: the
+    coefficients of the one representative flight (variant ``"refit_median"``)."""
+    r = refit()
+    t = calibration.posterior_table(r).set_index("parameter")
+    err = calibration.monte_carlo_error(r)
+    out = {n: round(float(t.loc[n, "median"]),
+                    calibration.decimals_for(err[n] * float(t.loc[n, "median"])))
+           for n in REFIT.parameters}
+    return {**dict(REFIT.fixed), **out}
 
 
-def release_height(variant: str = "added_mass") -> float:
-    """H = H_glide + d re-inferred with ``variant``: d from its own terminal glide line."""
-    return release.glide_height() - control_summary(variant)["glide_intercept"]
+def refit_flights() -> pd.DataFrame:
+    """The chordwise band grid flown under every flown draw of the refit, each from its own
+    release height (:func:`flexwing.studies.bands.flights` with ``model=REFIT``, every
+    ``REFIT_STRIDE``-th draw): the out-of-sample test, since no chordwise number entered the
+    fit."""
+    return bands.flights("chordwise", REFIT, REFIT_STRIDE)
 
 
-@functools.cache
-def control_flight_from_H(variant: str = "added_mass") -> simulate.Flight:
-    """The control released from the height re-inferred with ``variant``."""
-    return simulate.fly(designs.control(), **_fly_kwargs(variant, H=release_height(variant)))
+def _fits_per_draw(df: pd.DataFrame) -> pd.DataFrame:
+    rows = []
+    for d, g in df.groupby("draw", sort=True):
+        w = float(g["weight"].max())
+        ok = g[g["status"] == "ok"]
+        ctrl = ok[np.isclose(ok["ratio"], 1.0) & (ok["family"] == designs.CHORDWISE[0])]
+        fit = transient_fit(ok) if len(ok) >= 3 else {"tau_0": math.nan, "k": math.nan}
+        rows.append({"draw": d, "weight": w, "tau_0": fit["tau_0"], "slope": fit["k"],
+                     "control range": float(ctrl["range"].iloc[0]) if len(ctrl) else math.nan,
+                     "control transient": float(ctrl["transient"].iloc[0]) if len(ctrl)
+                     else math.nan,
+                     "tumbling": int(len(ok))})
+    out = pd.DataFrame(rows)
+    out["weight"] = out["weight"] / out["weight"].sum()
+    return out
 
 
-# ------------------------------------------------------------------- chordwise transients
-@persistent
-def chordwise_sweep(family: str, variant: str = "added_mass"):
-    """The chordwise sweep (range, terminal beta, transient) under ``variant``, flown from the
-    release height re-inferred with that variant."""
+def out_of_sample(model: str = "refit") -> pd.DataFrame:
+    """Per flown draw of the refit (``model="refit"``) or of the paper's calibrated model
+    (``"rigid"``, :func:`flexwing.studies.bands.flights`): the fit tau = max(tau_0, k I*) to
+    its chordwise transients (tau_0, slope k), the control's range from the draw's H (and H)
+    and its transient, the number of band-grid designs that tumble (of ``N_BAND_DESIGNS``),
+    and the draw's weight."""
+    validate.choice("model", model, ("refit", "rigid"))
+    fl = refit_flights() if model == "refit" else bands.flights("chordwise")
+    out = _fits_per_draw(fl)
+    d = bands._draws(REFIT if model == "refit" else None).set_index("draw")["H"]
+    out["H"] = out["draw"].map(d)
+    return out
 
-    kw = _fly_kwargs(variant, H=release_height(variant))
-    return sweeps.sweep(family, CHORDWISE_GRID, kind="chordwise", **kw)
 
-
-def chordwise_sweeps(variant: str = "added_mass") -> pd.DataFrame:
-    """:func:`chordwise_sweep` of both chordwise families, in one table."""
-    return pd.concat([chordwise_sweep(f, variant) for f in designs.CHORDWISE], ignore_index=True)
+#: Rows of a chordwise band table: both families on ``bands.CHORD_GRID`` (ratio 1 once each).
+N_BAND_DESIGNS = len(designs.CHORDWISE) * len(bands.CHORD_GRID)
+OOS_MODELS = {"paper's model, calibrated": "rigid", "refit (added mass, e = 0)": "refit"}
 
 
 def transient_comparison() -> pd.DataFrame:
-    """tau_0, slope and knee of the transients, rigid and added mass, with the scaling laws."""
+    """tau_0 and the slope of the chordwise transients (fit max(tau_0, k I*)): the paper's
+    model with the paper's coefficients (the book's sweep), the calibrated paper's model and
+    the refit (posterior median and 95 % interval over their draws, rounded to their Monte
+    Carlo error), and the scaling laws."""
     tau_lin = scaling.evaluate(scaling.derive_tau_linear().result)
     slope_ang = scaling.evaluate(scaling.derive_tau_angular().result, **{"I^*": 1.0})
-    knee_paper = transition_in_flexwing_units()
-    rows = []
-    for label, df in (("paper's model", chordwise_all()),
-                      ("with added mass", chordwise_sweeps("added_mass"))):
-        fit = transient_fit(df)
-        rows.append({"model": label, "tau_0 (s)": fit["tau_0"], "slope (s per unit I*)": fit["k"],
-                     "knee I*": fit["knee"], "tumbling wings": fit["n"]})
-    rows.append({"model": "scaling laws", "tau_0 (s)": tau_lin,
-                 "slope (s per unit I*)": slope_ang, "knee I*": knee_paper,
-                 "tumbling wings": math.nan})
+    fit = transient_fit(chordwise_all())
+    rows = [{"model": "paper's model, paper's coefficients", "tau_0 (s)": fit["tau_0"],
+             "tau_0 95 %": "", "slope (s per unit I*)": fit["k"], "slope 95 %": ""}]
+    for label, m in OOS_MODELS.items():
+        t0, k = refit_quantiles("tau_0", m), refit_quantiles("slope", m)
+        rows.append({"model": label, "tau_0 (s)": t0[1], "tau_0 95 %": f"{t0[0]:g}–{t0[2]:g}",
+                     "slope (s per unit I*)": k[1], "slope 95 %": f"{k[0]:g}–{k[2]:g}"})
+    rows.append({"model": "scaling laws", "tau_0 (s)": tau_lin, "tau_0 95 %": "",
+                 "slope (s per unit I*)": slope_ang, "slope 95 %": ""})
     return pd.DataFrame(rows)
 
 
-def transient_gap_explained(column: str = "tau_0 (s)") -> float:
-    """Share of the rigid model's distance to the scaling law, in ``column``, that added
-    mass removes (1 closes it, < 0 widens it)."""
-    t = transient_comparison().set_index("model")[column]
-    return float((t["paper's model"] - t["with added mass"])
-                 / (t["paper's model"] - t["scaling laws"]))
+def refit_quantiles(column: str, model: str = "refit") -> tuple[float, float, float]:
+    """Weighted 2.5, 50 and 97.5 % quantiles of ``column`` of :func:`out_of_sample` (or, for
+    "beta", "V", "Omega", "St" of the refit, over its flown draws: the in-sample fit), each
+    rounded to the decimals its Monte Carlo error supports
+    (:func:`flexwing.studies.calibration.rounded_quantiles`)."""
+    if column in ("beta", "V", "Omega", "St"):
+        if model != "refit":
+            raise ValueError(f"model = {model!r}: the in-sample column {column!r} is the "
+                             "refit's (the paper's calibration: studies.calibration)")
+        r = refit()
+        y, w = r["draws"][column].to_numpy(float), r["weights"]
+    else:
+        df = out_of_sample(model)
+        if column not in df or column in ("draw", "weight"):
+            raise ValueError(f"column = {column!r}; the allowed values are "
+                             f"{[c for c in df.columns if c not in ('draw', 'weight')]}")
+        y, w = df[column].to_numpy(float), df["weight"].to_numpy(float)
+    return calibration.rounded_quantiles(y, w)
 
 
 # ------------------------------------------------------------- APW's dimensionless plate
@@ -626,8 +685,8 @@ def lyapunov_max(I_star: float = 2.2, members: int = LYAP_MEMBERS, t_member: int
 
 #: Studies ``make prefill`` computes before the chapters run (``flexwing.prefill``).
 PREFILL = [
-    *[(f"added mass: chordwise sweep {f}", chordwise_sweep, (f, "added_mass"))
-      for f in designs.CHORDWISE],
+    ("added mass: refit (calibration of REFIT)", refit, (), True),
+    ("added mass: refit's chordwise test flights", refit_flights, (), True),
     ("added mass: APW what-if regimes", what_if_table, (), "long"),
     ("added mass: APW regime scan (rectangle)", regime_scan, ("rectangle",)),
     ("added mass: peer cases", peer_comparison, ()),

@@ -51,7 +51,7 @@ import pandas as pd
 
 from flexwing.base import errors, validate
 from flexwing.base.cache import persistent
-from flexwing.flight import metrics, simulate, sweeps
+from flexwing.flight import metrics, release, simulate, sweeps
 from flexwing.paper import designs
 from flexwing.studies import calibration
 from flexwing.studies.paper import CHORDWISE_GRID, SPANWISE_GRID
@@ -64,16 +64,28 @@ MIN_FLYING = 0.5  # share of the posterior weight that must fly a design for it 
 COLUMNS = {"spanwise": ("range", "beta_flight"), "chordwise": ("range", "transient")}
 
 
-def _draws() -> pd.DataFrame:
-    """Draw index, theta, H and weight of the flown posterior draws that can fly (weight > 0)."""
-    df = calibration.predictive()
+def _draws(model: calibration.Model | None = None) -> pd.DataFrame:
+    """Draw index, theta, H and weight of the flown posterior draws that can fly (weight > 0):
+    those of :func:`flexwing.studies.calibration.predictive` for the paper's model (``model``
+    None), else those of ``calibration.calibrate(model=model)``, with H = H_glide + d and d the
+    depth of the draw's own terminal glide line at x = 0 from its calibration flight."""
+    if model is None:
+        df = calibration.predictive()
+    else:
+        r = calibration.calibrate(model=calibration.check_model(model))
+        df = r["draws"].copy()
+        df["H"] = release.glide_height() - df["glide_intercept"]
+        df["weight"] = np.where(df["status"] == "ok", r["weights"], 0.0)
+        for n, v in zip(model.parameters, calibration.theta_of(r["u_draws"], model).T,
+                        strict=True):
+            df[n] = v
     df = df.assign(draw=np.arange(len(df)))
     return df[df["weight"] > 0]
 
 
 def _span_one(task) -> dict:
     """One spanwise design under one draw: range and flight-average beta from the draw's H."""
-    i, theta, H, family, ratio = task
+    i, theta, H, family, ratio, _ = task
     paper = calibration.paper_for(theta)
     row = {"draw": i, "family": family, "ratio": ratio, "status": "ok", "range": math.nan,
            "beta_flight": math.nan}
@@ -91,16 +103,19 @@ def _span_one(task) -> dict:
 
 
 def _chord_one(task) -> dict:
-    """One chordwise design under one draw: range from H (prefix of the long fall), terminal
-    beta and transient duration."""
-    i, theta, H, family, ratio = task
-    paper = calibration.paper_for(theta)
+    """One chordwise design under one draw: range from H (prefix of the long fall; under another
+    calibration's model its size |x|, since a plate with added mass may tumble the other way
+    and glide towards -x), terminal beta and transient duration."""
+    i, theta, H, family, ratio, model = task
+    paper = calibration.paper_for(theta, model or calibration.RIGID)
     wing = designs.Wing(family, ratio, paper)
     row = {"draw": i, "family": family, "ratio": ratio, "I_star": wing.I_star, "status": "ok",
            "range": math.nan, "beta": math.nan, "transient": math.nan}
+    kw = {} if model is None else {"model": model.flight_model}
     try:
-        g = simulate.fly(wing, H=sweeps.LONG_FALL, paper=paper, rtol=calibration.RTOL)
-        row["range"] = calibration.range_at(g.df, H)
+        g = simulate.fly(wing, H=sweeps.LONG_FALL, paper=paper, rtol=calibration.RTOL, **kw)
+        x = calibration.range_at(g.df, H)
+        row["range"] = x if model is None else abs(x)
         term = metrics.terminal(g.df, g.wing.W, g.wing.V_g)
         row.update(beta=float(term["beta"]),
                    transient=float(metrics.transient_duration(g.df, term["beta"])))
@@ -118,17 +133,25 @@ def _check_kind(kind: str) -> str:
 
 
 @persistent
-def flights(kind: str) -> pd.DataFrame:
+def flights(kind: str, model: calibration.Model | None = None, stride: int = 1) -> pd.DataFrame:
     """Every design of the band grid of ``kind`` ("spanwise" or "chordwise") flown under every
     posterior draw that can fly (one row each, with the draw's ``weight``; a failed flight has
     weight 0 and its reason in ``status``). Spread over all cores
-    (:func:`flexwing.studies.calibration.pmap`)."""
+    (:func:`flexwing.studies.calibration.pmap`). ``model``: another calibration's model
+    (:class:`flexwing.studies.calibration.Model`, chordwise only: a rigid plate) flown under
+    that calibration's draws; None, the paper's model and the chapter's calibration.
+    ``stride``: every ``stride``-th of the draws that can fly (weights renormalised), to keep
+    another model's test inside its time budget."""
     kind = _check_kind(kind)
+    if model is not None and kind != "chordwise":
+        raise ValueError(f"model = {model.name!r} for kind = {kind!r}: another calibration's "
+                         "model flies the chordwise grid only (its plates are rigid)")
     families, grid = _GRIDS[kind]
-    draws = _draws()
+    stride = int(validate.real("stride", stride, 1, 8, why="every stride-th draw is flown"))
+    draws = _draws(model).iloc[::stride]
+    names = (model or calibration.RIGID).parameters
     # at ratio 1 every family of a kind is the same uniform plate: flown once, for the first
-    tasks = [(int(d["draw"]), [float(d[n]) for n in calibration.PARAMETERS], float(d["H"]), fam,
-              float(r))
+    tasks = [(int(d["draw"]), [float(d[n]) for n in names], float(d["H"]), fam, float(r), model)
              for _, d in draws.iterrows() for fam in families for r in grid
              if r < 1 or fam == families[0]]
     rows = calibration.pmap(_ONE[kind], tasks)

@@ -56,6 +56,15 @@ held-out flights is added to each datum's variance. emcee's ensemble sampler the
 L_flown / L_emulated, which corrects the emulator's remaining error and applies the
 zero-likelihood rule to real flights; every band is a weighted quantile over those draws.
 
+Other models (``Model``)
+------------------------
+The same machinery (data, priors, emulator, sampler, seeds, zero-likelihood rule) calibrates
+another model of the control when :func:`calibrate` is given a :class:`Model`: which flight
+model flies it (``"rigid"`` or ``"added_mass"``), which coefficients are free (their priors as
+above, centred on the paper's values) and which are held at a stated value. The default,
+``RIGID``, is the chapter's calibration; the added-mass chapter refits the added-mass plate
+without the centre-of-pressure torque (``flexwing.studies.added_mass.REFIT``).
+
 Posterior-predictive verdicts
 -----------------------------
 For each measurement row (``MEASUREMENT_ROWS``) the predictive quantity of a draw is the model's
@@ -80,9 +89,9 @@ from flexwing.base import errors, validate
 from flexwing.base.cache import persistent
 from flexwing.flight import integration, metrics, release, simulate
 from flexwing.flight.sweeps import _prepare
-from flexwing.models import rigid
+from flexwing.models import FLIGHT
 from flexwing.paper import designs, quoted
-from flexwing.paper.constants import PAPER, Paper
+from flexwing.paper.constants import PAPER, Aero, Paper
 
 PARAMETERS = ("C_L", "C_R", "C_D", "e", "mu")
 #: One standard deviation of each log-normal prior, as a factor on the paper's value.
@@ -99,6 +108,42 @@ N_PILOT = 500  # steps of the chain on the first emulator (it only finds the pos
 N_DRAWS = 48  # posterior draws flown with the real model
 SEED = 20170  # every random number of this module starts from this seed
 OUTPUTS = ("beta", "V", "Omega")
+#: The flight models a calibration can fly the control with (names of flexwing.models.FLIGHT):
+#: both are rigid plates with the same state; the added-mass one adds the air's inertia.
+CALIBRATED_MODELS = ("rigid", "added_mass")
+
+
+@dataclass(frozen=True)
+class Model:
+    """What a calibration fits: the flight model that flies the control (``flight_model``), the
+    coefficients of :class:`flexwing.paper.constants.Aero` it calibrates (``parameters``, the
+    order of u), those it holds at a stated value instead of the paper's (``fixed``, pairs
+    (name, value)) and why. The default, :data:`RIGID`, is the paper's model with all five."""
+
+    name: str
+    flight_model: str
+    parameters: tuple[str, ...]
+    fixed: tuple[tuple[str, float], ...] = ()
+    why: str = ""
+
+    def __post_init__(self):
+        validate.choice("flight_model", self.flight_model, CALIBRATED_MODELS)
+        fields = tuple(Aero.__dataclass_fields__)
+        if not self.parameters or len(set(self.parameters)) != len(self.parameters):
+            raise ValueError(f"parameters = {self.parameters!r}: a calibration needs one or more "
+                             f"distinct coefficients of {fields}")
+        for name in self.parameters:
+            validate.choice("calibrated parameter", name, fields)
+        for name, value in self.fixed:
+            validate.choice("fixed parameter", name, fields)
+            if name in self.parameters:
+                raise ValueError(f"fixed parameter {name!r} is also calibrated; a coefficient is "
+                                 "either fixed or calibrated")
+            validate.real(f"fixed {name}", value)
+
+
+#: The paper's model with its five fitted coefficients: the calibration of the chapter.
+RIGID = Model("rigid", "rigid", PARAMETERS, why="the paper's model and its five coefficients")
 
 
 @dataclass(frozen=True)
@@ -167,24 +212,31 @@ def check_prior(factor: float = PRIOR_FACTOR, paper: Paper = PAPER) -> float:
     return factor
 
 
-def centre(paper: Paper = PAPER) -> np.ndarray:
-    """The paper's fitted values, in the order of ``PARAMETERS``."""
-    return np.array([getattr(paper.aero, n) for n in PARAMETERS], float)
+def centre(paper: Paper = PAPER, model: Model = RIGID) -> np.ndarray:
+    """The paper's fitted values of ``model``'s parameters, in their order."""
+    return np.array([getattr(paper.aero, n) for n in model.parameters], float)
 
 
-def theta_of(u) -> np.ndarray:
+def theta_of(u, model: Model = RIGID) -> np.ndarray:
     """theta = theta_paper exp(u) (rows of u)."""
-    return centre() * np.exp(np.asarray(u, float))
+    return centre(model=model) * np.exp(np.asarray(u, float))
 
 
 def _u_max_e() -> float:
     return math.log(E_MAX / PAPER.aero.e)
 
 
+def u_max(model: Model = RIGID) -> np.ndarray:
+    """The largest u of each of ``model``'s parameters: e < E_MAX, the others unbounded."""
+    return np.array([_u_max_e() if n == "e" else math.inf for n in model.parameters])
+
+
 # ----------------------------------------------------------------------- the forward model
-def paper_for(theta) -> Paper:
-    """The paper's constants with the five coefficients replaced by ``theta``."""
-    return PAPER.with_aero(**{n: float(v) for n, v in zip(PARAMETERS, theta, strict=True)})
+def paper_for(theta, model: Model = RIGID) -> Paper:
+    """The paper's constants with ``model``'s coefficients replaced by ``theta`` (and its fixed
+    ones by their values)."""
+    return PAPER.with_aero(**{n: float(v) for n, v in model.fixed},
+                           **{n: float(v) for n, v in zip(model.parameters, theta, strict=True)})
 
 
 def _frame(t, Y):
@@ -192,22 +244,24 @@ def _frame(t, Y):
                          "speed": np.hypot(Y[:, 2], Y[:, 3])})
 
 
-def forward(theta, fall: float = FALL) -> dict:
+def forward(theta, fall: float = FALL, model: Model = RIGID) -> dict:
     """Terminal beta (deg), V, Omega, St, glide intercept of the control with coefficients
-    ``theta`` (the rigid model, compiled), or NaNs with ``status`` saying why the wing gives no
-    terminal tumbling (the zero-likelihood rule). Invalid ``theta`` raises ValueError."""
-    paper = paper_for(theta)  # validates each coefficient (Aero)
+    ``theta`` (``model``'s flight model, compiled), or NaNs with ``status`` saying why the wing
+    gives no terminal tumbling (the zero-likelihood rule). Invalid ``theta`` raises
+    ValueError."""
+    paper = paper_for(theta, model)  # validates each coefficient (Aero)
     wing = designs.control(paper)
-    p = rigid.params(wing, paper)
+    mod = FLIGHT[model.flight_model].module
+    p = mod.params(wing, paper)
     out = {"status": "ok", **{k: math.nan for k in (*OUTPUTS, "St", "glide_intercept",
                                                    "beta_spread", "peak_acceleration_over_g")}}
     try:
-        t, Y, landed = integration.integrate(rigid.rhs, rigid.initial_state(paper), p, H=fall,
-                                             rtol=RTOL, atol=np.array(rigid.ATOL) * 10,
+        t, Y, landed = integration.integrate(mod.rhs, mod.initial_state(paper), p, H=fall,
+                                             rtol=RTOL, atol=np.array(mod.ATOL) * 10,
                                              t_max=60.0)
         if not landed:
             raise errors.DidNotLand(f"had not fallen {fall} m in 60 s", t=t[-1], state=Y[-1],
-                                    state_names=rigid.STATE)
+                                    state_names=mod.STATE)
         term = metrics.terminal(_frame(t, Y), wing.W, wing.V_g)
     except errors.FlightError as exc:
         out["status"] = f"flight failed: {exc}"
@@ -216,7 +270,7 @@ def forward(theta, fall: float = FALL) -> dict:
         out["status"] = f"does not tumble: {exc}"
         return out
     if term["beta_spread"] > MAX_SPREAD and fall < RETRY_FALL:
-        return forward(theta, RETRY_FALL)  # slow to settle: a longer fall decides
+        return forward(theta, RETRY_FALL, model)  # slow to settle: a longer fall decides
     if term["beta_spread"] > MAX_SPREAD:
         out["status"] = (f"not periodic within {fall} m: the last half-turns' descent angles "
                          f"spread by {term['beta_spread']:.2f} deg (> {MAX_SPREAD} deg)")
@@ -225,8 +279,8 @@ def forward(theta, fall: float = FALL) -> dict:
     return out
 
 
-def _forward_u(u):
-    return forward(theta_of(u))
+def _forward_u(u, model: Model = RIGID):
+    return forward(theta_of(u, model), model=model)
 
 
 def pmap(fn, items) -> list:
@@ -274,12 +328,12 @@ def log_likelihood(values: dict, data=DATA, extra_var: dict | None = None):
     return np.where(np.isfinite(total), total, -np.inf)
 
 
-def log_prior(u, factor: float = PRIOR_FACTOR):
+def log_prior(u, factor: float = PRIOR_FACTOR, model: Model = RIGID):
     """ln prior of rows of u (normal in ln theta, e < E_MAX), up to a constant."""
     u = np.atleast_2d(np.asarray(u, float))
     s = math.log(factor)
     lp = -0.5 * np.sum((u / s) ** 2, axis=1)
-    return np.where(u[:, 3] < _u_max_e(), lp, -np.inf)
+    return np.where(np.all(u < u_max(model), axis=1), lp, -np.inf)
 
 
 # ----------------------------------------------------------------------------- the emulator
@@ -348,17 +402,17 @@ def sobol(n: int, lo, hi, seed: int) -> np.ndarray:
     return qmc.scale(pts, lo, hi)
 
 
-def _fly_design(u) -> pd.DataFrame:
-    return pd.DataFrame(pmap(_forward_u, list(u)))
+def _fly_design(u, model: Model = RIGID) -> pd.DataFrame:
+    return pd.DataFrame(pmap(functools.partial(_forward_u, model=model), list(u)))
 
 
 # ------------------------------------------------------------------------------- the sampler
-def _log_post_emulated(em: Emulator, data, factor):
+def _log_post_emulated(em: Emulator, data, factor, model: Model = RIGID):
     extra = {k: em.rms[k] ** 2 for k in OUTPUTS}
 
     def f(u):
         u = np.atleast_2d(u)
-        lp = log_prior(u, factor)
+        lp = log_prior(u, factor, model)
         out = np.full(len(u), -np.inf)
         ok = np.isfinite(lp) & np.all(np.abs(em.z(u)) <= 1.0 + 1e-12, axis=1)
         if ok.any():
@@ -368,7 +422,7 @@ def _log_post_emulated(em: Emulator, data, factor):
 
 
 def run_chain(em: Emulator, data=DATA, factor: float = PRIOR_FACTOR, n_walkers: int = N_WALKERS,
-              n_steps: int = N_STEPS, seed: int = SEED):
+              n_steps: int = N_STEPS, seed: int = SEED, model: Model = RIGID):
     """emcee's ensemble sampler on the emulated posterior, with its differential-evolution
     move (integrated autocorrelation times about 20 steps here, against about 55 for the
     default stretch move at the same cost); walkers start in a small ball around the best of
@@ -376,13 +430,14 @@ def run_chain(em: Emulator, data=DATA, factor: float = PRIOR_FACTOR, n_walkers: 
     import emcee
 
     rng = np.random.default_rng(seed)
-    f = _log_post_emulated(em, data, factor)
-    cand = em.lo + (em.hi - em.lo) * rng.random((4096, len(PARAMETERS)))
+    f = _log_post_emulated(em, data, factor, model)
+    d = len(model.parameters)
+    cand = em.lo + (em.hi - em.lo) * rng.random((4096, d))
     start = cand[int(np.argmax(f(cand)))]
-    p0 = start + 0.01 * (em.hi - em.lo) * rng.standard_normal((n_walkers, len(PARAMETERS)))
+    p0 = start + 0.01 * (em.hi - em.lo) * rng.standard_normal((n_walkers, d))
     p0 = np.clip(p0, em.lo, em.hi)
-    p0[:, 3] = np.minimum(p0[:, 3], _u_max_e() - 1e-6)
-    sampler = emcee.EnsembleSampler(n_walkers, len(PARAMETERS), f, vectorize=True,
+    p0 = np.minimum(p0, u_max(model) - 1e-6)
+    sampler = emcee.EnsembleSampler(n_walkers, d, f, vectorize=True,
                                     moves=emcee.moves.DEMove())
     sampler.random_state = np.random.RandomState(seed).get_state()
     sampler.run_mcmc(p0, n_steps, progress=False)
@@ -400,13 +455,12 @@ def chain_summary(sampler, burn: int = N_BURN) -> dict:
             "acceptance": float(np.mean(sampler.acceptance_fraction))}
 
 
-def _posterior_box(u, widen: float = 0.25):
+def _posterior_box(u, widen: float = 0.25, model: Model = RIGID):
     lo, hi = np.quantile(u, 0.001, axis=0), np.quantile(u, 0.999, axis=0)
     pad = widen * (hi - lo)
     s = math.log(PRIOR_FACTOR)
     lo, hi = np.maximum(lo - pad, -3.5 * s), np.minimum(hi + pad, 3.5 * s)
-    hi[3] = min(hi[3], _u_max_e())
-    return lo, hi
+    return lo, np.minimum(hi, u_max(model))
 
 
 def weighted_quantile(x, w, q):
@@ -419,32 +473,41 @@ def weighted_quantile(x, w, q):
     return np.interp(q, c, x)
 
 
+def check_model(model: Model) -> Model:
+    """``model`` if it is a :class:`Model` (checked when built), else ValueError."""
+    if not isinstance(model, Model):
+        raise ValueError(f"model = {model!r}; the allowed values are "
+                         "flexwing.studies.calibration.Model instances (e.g. RIGID)")
+    return model
+
+
 @persistent
-def calibrate(data=DATA, factor: float = PRIOR_FACTOR) -> dict:
-    """The whole calibration (see the module docstring); everything the chapter shows."""
-    data, factor = check_data(data), check_prior(factor)
+def calibrate(data=DATA, factor: float = PRIOR_FACTOR, model: Model = RIGID) -> dict:
+    """The whole calibration of ``model`` (see the module docstring); everything the chapter
+    shows."""
+    data, factor, model = check_data(data), check_prior(factor), check_model(model)
     s = math.log(factor)
-    lo1 = np.full(len(PARAMETERS), -2.5 * s)
-    hi1 = np.full(len(PARAMETERS), 2.5 * s)
-    hi1[3] = min(hi1[3], _u_max_e())
+    n = len(model.parameters)
+    lo1 = np.full(n, -2.5 * s)
+    hi1 = np.minimum(np.full(n, 2.5 * s), u_max(model))
     u1 = sobol(N_DESIGN_1, lo1, hi1, SEED)
-    t1 = _fly_design(u1)
+    t1 = _fly_design(u1, model)
     em1 = fit_emulator(u1, t1, lo1, hi1, degree=2)  # only to find the posterior's box
-    pilot = run_chain(em1, data, factor, n_steps=N_PILOT)
-    lo2, hi2 = _posterior_box(pilot.get_chain(discard=N_PILOT // 2, flat=True))
+    pilot = run_chain(em1, data, factor, n_steps=N_PILOT, model=model)
+    lo2, hi2 = _posterior_box(pilot.get_chain(discard=N_PILOT // 2, flat=True), model=model)
     u2 = sobol(N_DESIGN_2, lo2, hi2, SEED + 1)
-    t2 = _fly_design(u2)
+    t2 = _fly_design(u2, model)
     inside = np.all((u1 >= lo2) & (u1 <= hi2), axis=1)
     u_fit = np.vstack([u2, u1[inside]])
     t_fit = pd.concat([t2, t1[inside]], ignore_index=True)
     em = fit_emulator(u_fit, t_fit, lo2, hi2)
-    sampler = run_chain(em, data, factor)
+    sampler = run_chain(em, data, factor, model=model)
     summary = chain_summary(sampler)
     flat = sampler.get_chain(discard=N_BURN, flat=True)
     # the draws flown with the real model: evenly spaced through the flattened chain
     idx = np.linspace(0, len(flat) - 1, N_DRAWS).round().astype(int)
     u_draw = flat[idx]
-    flown = _fly_design(u_draw)
+    flown = _fly_design(u_draw, model)
     ll_true = log_likelihood({k: flown[k].to_numpy() for k in OUTPUTS}, data)
     ll_emu = log_likelihood(em(u_draw), data, {k: em.rms[k] ** 2 for k in OUTPUTS})
     logw = np.where(flown["status"] == "ok", ll_true - ll_emu, -np.inf)
@@ -452,7 +515,8 @@ def calibrate(data=DATA, factor: float = PRIOR_FACTOR) -> dict:
     w = w / w.sum()
     design = pd.concat([t1.assign(stage=1), t2.assign(stage=2)], ignore_index=True)
     return {
-        "data": data, "factor": factor, "emulator": em, "emulator_pilot_rms": em1.rms,
+        "data": data, "factor": factor, "model": model, "emulator": em,
+        "emulator_pilot_rms": em1.rms,
         "design": design, "design_u": np.vstack([u1, u2]),
         "chain": sampler.get_chain(discard=N_BURN)[::5],  # thinned copy for figures
         "flat": flat, "log_prob": sampler.get_log_prob(discard=N_BURN, flat=True),
@@ -467,14 +531,15 @@ def posterior_table(result: dict | None = None) -> pd.DataFrame:
     interval, posterior sd over prior sd (1: the data say nothing; small: pinned down), the
     integrated autocorrelation time and the effective number of samples."""
     r = calibrate() if result is None else result
-    th = theta_of(r["flat"])
+    model = r["model"]
+    th = theta_of(r["flat"], model)
     s = math.log(r["factor"])
     rows = []
-    for i, name in enumerate(PARAMETERS):
+    for i, name in enumerate(model.parameters):
         q = np.quantile(th[:, i], [0.025, 0.5, 0.975])
         ratio = float(np.std(np.log(th[:, i])) / s)
-        rows.append({"parameter": name, "paper": centre()[i], "median": q[1], "low": q[0],
-                     "high": q[2], "sd ratio": ratio,
+        rows.append({"parameter": name, "paper": centre(model=model)[i], "median": q[1],
+                     "low": q[0], "high": q[2], "sd ratio": ratio,
                      "identified": "by the data" if ratio < 0.5 else
                      ("partly" if ratio < 0.85 else "left to the prior"),
                      "tau": float(r["summary"]["tau"][i]), "ess": float(r["summary"]["ess"][i])})
@@ -484,7 +549,8 @@ def posterior_table(result: dict | None = None) -> pd.DataFrame:
 def correlations(result: dict | None = None) -> pd.DataFrame:
     """Posterior correlation matrix of ln theta."""
     r = calibrate() if result is None else result
-    return pd.DataFrame(np.corrcoef(r["flat"].T), index=PARAMETERS, columns=PARAMETERS)
+    names = r["model"].parameters
+    return pd.DataFrame(np.corrcoef(r["flat"].T), index=names, columns=names)
 
 
 def monte_carlo_error(result: dict | None = None) -> dict:
@@ -493,7 +559,7 @@ def monte_carlo_error(result: dict | None = None) -> dict:
     r = calibrate() if result is None else result
     sd = np.std(r["flat"], axis=0)
     return {n: float(sd[i] / math.sqrt(r["summary"]["ess"][i]))
-            for i, n in enumerate(PARAMETERS)}
+            for i, n in enumerate(r["model"].parameters)}
 
 
 def range_at(df: pd.DataFrame, H: float) -> float:
@@ -653,6 +719,27 @@ def consistent(row_id: str, stated: tuple[float, float]) -> bool:
     validate.real("stated high", stated[1], lo_s)
     lo, hi = predictive_interval(row_id)
     return bool(lo <= stated[1] and stated[0] <= hi)
+
+
+def rounded_quantiles(y, w, levels=(0.025, 0.5, 0.975), seed: int = SEED + 13) -> tuple:
+    """Weighted quantiles ``levels`` of values ``y`` with weights ``w`` (draws with a NaN value
+    or weight 0 left out), each rounded to the decimals its Monte Carlo error supports
+    (:func:`decimals_for` of the largest bootstrap standard deviation over ``N_BOOT``
+    resamples of the draws, seeded): what another machine's run prints the same."""
+    y, w = np.asarray(y, float), np.asarray(w, float)
+    keep = np.isfinite(y) & (w > 0)
+    if keep.sum() < 2:
+        raise ValueError(f"only {int(keep.sum())} draws have a value and a weight; quantiles "
+                         "need at least 2")
+    y, w = y[keep], w[keep] / w[keep].sum()
+    q = weighted_quantile(y, w, list(levels))
+    rng = np.random.default_rng(seed)
+    boot = []
+    for _ in range(N_BOOT):
+        k = rng.integers(0, len(y), len(y))
+        boot.append(weighted_quantile(y[k], w[k] / w[k].sum(), list(levels)))
+    err = np.std(np.array(boot), axis=0)
+    return tuple(round(float(v), decimals_for(float(e))) for v, e in zip(q, err, strict=True))
 
 
 def model_quantiles(column: str, levels=(0.025, 0.5, 0.975)) -> list[float]:
