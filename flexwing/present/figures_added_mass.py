@@ -85,6 +85,9 @@ def transients_figure():
     refit_band = bands.band_of(studies.added_mass.refit_flights(), "transient")
     fig, axes = figure(4.8, ncols=2, sharey=True)
     xmax = max(1.0, float(line["I_star"].max()))
+    top = float(np.nanmax(np.concatenate([line["transient"].to_numpy(float),
+                                          rigid_band["high"].to_numpy(float),
+                                          refit_band["high"].to_numpy(float)])))
     for ax, fam, tag in zip(axes, designs.CHORDWISE, "ab", strict=True):
         e = line[line["family"] == fam]
         ax.plot(e["I_star"], e["transient"], "o", ms=4, color=RIGID_COLOR, mfc="white",
@@ -102,7 +105,7 @@ def transients_figure():
                 label=r"$\tau_\mathrm{angular}$ (scaling law)")
         ax.set_xlabel(ISTAR_LABEL + ", flexwing's")
         ax.set_title(f"({tag}) {FAMILY_WORDS[fam]}")
-        ax.set_ylim(0, None)
+        ax.set_ylim(0, 1.05 * top)
     axes[0].set_ylabel("transient duration (s)")
     return legend_below(fig, axes, ncol=2)
 
