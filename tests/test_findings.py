@@ -321,6 +321,26 @@ def test_the_front_page_counts_fold_the_roots_and_keep_the_paper_apart():
     assert f"{others} claims about" in sentence
 
 
+def test_the_fold_clause_says_which_model_folds_and_which_does_not():
+    """The buckling finding's fold clause is built from each model's fold threshold: a model
+    that folds no base is named among those that do not, one that folds is named with its
+    threshold, and the centre-of-mass threshold is stated either way."""
+    folds = {"flight": {"printed": 0.0, "centre-of-mass": 0.0, "coupled": 0.0,
+                        "derived": 0.625}, "free body": 0.022}
+    text = findings.fold_clause(folds)
+    assert "no flexible-base hinge folds in the paper's model (printed hinge terms), the " \
+           "centre-of-mass variant or the coupled model" in text
+    assert "derived hinge-on-axis variant folds every base up to $L_r/L$ = 0.625" in text
+    assert "0.022" in text
+    flipped = findings.fold_clause({"flight": {"printed": 0.3, "coupled": 0.0},
+                                    "free body": 0.0})
+    assert "the paper's model (printed hinge terms) folds every base up to $L_r/L$ = 0.3" \
+        in flipped and "no base would fold" in flipped
+    r = findings.Rows(fixture())
+    assert findings.fold_clause(folds) in findings.buckling(r, folds).text
+    assert "fold" not in findings.buckling(r).text
+
+
 def test_the_front_pages_first_screen_follows_the_verdicts():
     """The three findings in short are built from the rows: a changed verdict rewrites them."""
     score = claims.evaluate()
@@ -334,3 +354,13 @@ def test_the_front_pages_first_screen_follows_the_verdicts():
     out = findings.in_short(moved)
     assert "has a wing beat the control (**differs**)" in out
     assert "unlike the paper's own model" in out and "unlike" not in text
+
+
+def test_a_verdict_that_turns_at_twice_its_threshold_says_so():
+    rows = fixture(**{"chord.beta_equal": (2.2, "differs")})
+    rows["verdict at double"] = rows["verdict"]
+    text = findings.chordwise(findings.Rows(rows)).text
+    assert "spread 2.2° against the 2°" in text and "twice" not in text
+    rows.loc[rows["id"] == "chord.beta_equal", "verdict at double"] = "reproduced"
+    text = findings.chordwise(findings.Rows(rows)).text
+    assert "allows, **differs**; **reproduced** at twice that)" in text
