@@ -166,3 +166,12 @@ def test_figures_follow_the_house_style(result):
 
     check_house_style(figures_calibration.corner(result))
     check_house_style(figures_calibration.tip_gain_figure())
+
+
+def test_the_in_sample_rows_are_banded_measurement_rows():
+    """IN_SAMPLE names rows that exist, are measurements and carry a 95 % band: a renamed row
+    cannot silently move a fitted number into the out-of-sample count."""
+    rows = {c.id: c for c in claims.load()}
+    for i in cal.IN_SAMPLE:
+        assert i in rows, i
+        assert rows[i].kind == "measurement" and rows[i].predictive, i

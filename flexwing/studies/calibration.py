@@ -108,6 +108,12 @@ N_PILOT = 500  # steps of the chain on the first emulator (it only finds the pos
 N_DRAWS = 48  # posterior draws flown with the real model
 SEED = 20170  # every random number of this module starts from this seed
 OUTPUTS = ("beta", "V", "Omega")
+#: The banded measurement rows that are in sample: the control's angle, speed, rate and St are
+#: the likelihood's data, and its ranges follow from the same quoted (beta, range) pairs that fix
+#: each draw's release height. Every other banded row (the accelerations, the tip wing) is a
+#: prediction the calibration was not fitted to.
+IN_SAMPLE = ("flight.beta", "flight.V", "flight.Omega", "s_chord.St", "flight.control.beta",
+             "flight.control.range", "flight.loo.control")
 #: The flight models a calibration can fly the control with (names of flexwing.models.FLIGHT):
 #: both are rigid plates with the same state; the added-mass one adds the air's inertia.
 CALIBRATED_MODELS = ("rigid", "added_mass")
