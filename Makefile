@@ -122,13 +122,19 @@ test-py: $(STAMP)
 # each: any serious or critical accessibility finding, any phone-layout fault (clipped text,
 # an equation or caption past its box, a table cell broken letter by letter) and a scorecard
 # that does not filter, sort or fit fails (BROWSER_CHECK_STRICT=0 prints them as warnings);
-# screenshots go to book/_build/screenshots. (`make pdf` is not part of it yet: its check of
-# each page's text against its HTML still reports runs it cannot align, see issue #26.)
+# screenshots go to book/_build/screenshots. Then it prints the PDF of PDF_PAGES (the front
+# page, a chapter of figures and equations, the scorecard and an API page, about a fifth of
+# the book) with the title page and contents, and fails on any text of those pages' HTML that
+# their PDF lacks or any table, figure or equation past the printed column (tools/make_pdf.py).
+# The whole book (`make pdf`, about 380 pages) takes about four times as long;
+# `make test-browser PDF_PAGES=` prints all of it.
+PDF_PAGES ?= intro,designs,spanwise,scorecard,api_registry
 test-browser: $(STAMP) $(AXE_JS)
 	@test -f book/_build/html/index.html || $(MAKE) book
 	@command -v chromium >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq chromium)
 	@command -v pdftotext >/dev/null 2>&1 || (apt-get update -qq && apt-get install -y -qq poppler-utils)
 	AXE_JS=$(AXE_JS) $(BIN)/python tools/browser_check.py book/_build/html book/_build/screenshots
+	PAGES=$(PDF_PAGES) $(BIN)/python tools/make_pdf.py book/_build/html book/_build/pdf/check.pdf
 
 # axe-core, the accessibility rules the browser check runs on every page: npm's package, pinned,
 # fetched at test time like Chromium (npm from Debian when missing).

@@ -94,7 +94,9 @@ def test_the_pdf_check_finds_text_cut_at_a_margin():
     cut = ["light performance of the wings\nn live (in JupyterLab), the cell below\n"
            "ows a slider that reruns one flight and redraws its trajectory"]
     lost = lost_text(html, cut)
-    assert [r for r, _ in lost] == [" ".join(h.split())[:90] for h in html]
+    assert [r for r, _, _ in lost] == [" ".join(h.split())[:90] for h in html]
+    # where the words stop following each other ("flight" is printed, later: "one flight")
+    assert [w for _, _, w in lost] == ["performance", "run"]
     # math typeset between the words (the PDF's own reading order) is allowed
     assert lost_text(["the net stiffness is close to zero here"],
                      ["the net stiffness ˙2 K − Ix θ is close to zero here"]) == []
@@ -110,7 +112,37 @@ def test_the_pdf_check_reads_table_cells_word_by_word():
     assert lost_words(cells, layer) == []
     cut = ["the pressure orce (rho U^2/2)   differs\n(L_f^2/3) lacks the   model-\n"
            "width   arameter table"]
-    assert [r for r, _ in lost_words(cells, cut)] == cells
+    assert [(r, w) for r, _, w in lost_words(cells, cut)] == [(cells[0], "force"),
+                                                               (cells[1], "modelparameter")]
+
+
+def test_the_pdf_check_finds_a_code_name_broken_over_a_cells_lines():
+    """In reading order a narrow cell's lines come with the row's other cells between them;
+    the pieces of a claim id count where they follow each other so, and a cut piece fails."""
+    from make_pdf import lost_words
+
+    cells = ["design.planform_mm", "geometry L x W = 12 x 4.2 mm"]
+    layer = ["design. geometry L x W = 12 x 4.2 mm Wing designs erratum\n"
+             "planform_ Main text, Experimental Design\nmm"]
+    assert lost_words(cells, layer) == []
+    cut = [layer[0].replace("planform_", "lanform_")]
+    assert [w for _, _, w in lost_words(cells, cut)] == ["designplanformmm"]
+    far = [layer[0].replace("\nmm", " " + "word " * 50 + "\nmm")]  # another row's "mm"
+    assert [w for _, _, w in lost_words(cells[:1], far)] == ["designplanformmm"]
+
+
+def test_the_pdf_text_is_read_in_reading_order():
+    """Word boxes (x0, y0, x1, y1, text) become lines top to bottom, left to right: a
+    superscript stays in its line (pdftotext's own order moved it, and the words after it,
+    lines away), and a word ending in a hyphen is not joined to the next line's start."""
+    from make_pdf import lost_text, reading_order
+
+    words = [(10, 10, 40, 20, "where"), (45, 10, 70, 20, "I/(ρLW"), (71, 7, 75, 14, "4"),
+             (76, 10, 80, 20, ")"), (85, 10, 120, 20, "differs,"), (10, 25, 50, 35, "model-"),
+             (10, 40, 60, 50, "parameter"), (65, 40, 90, 50, "table")]
+    text = reading_order(words[::-1])
+    assert text == "where I/(ρLW 4 ) differs,\nmodel-\nparameter table"
+    assert lost_text([") differs, model-parameter table"], [text]) == []
 
 
 @pytest.mark.parametrize("text", ["Spanwise flexibility", "ﬂight", "Fig. 3(d)"])

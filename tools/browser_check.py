@@ -122,11 +122,14 @@ LAYOUT_JS = r"""(minScale) => {
 }"""
 
 
-PHONE_JS = r"""() => {
+PHONE_JS = r"""(width) => {
+  // the window's width as the phone has it: a page wider than the phone widens a mobile
+  // browser's layout viewport (window.innerWidth) to its own width, hiding the fault
+  const W = width || window.innerWidth;
   const out = [];
   const doc = document.documentElement;
-  if (doc.scrollWidth > window.innerWidth + 1)
-    out.push(`the page is ${doc.scrollWidth} px wide in a ${window.innerWidth} px window`);
+  if (doc.scrollWidth > W + 1)
+    out.push(`the page is ${doc.scrollWidth} px wide in a ${W} px window`);
   const article = document.querySelector('article.bd-article') || document.body;
   const name = (el) => {
     const id = el.id || (el.closest('[id]') && el.closest('[id]').id) || '';
@@ -136,13 +139,13 @@ PHONE_JS = r"""() => {
   };
   // the theme hides the body's sideways overflow, so a too-wide page is clipped, not scrolled
   const main = document.querySelector('.bd-container') || document.body;
-  if (main.scrollWidth > window.innerWidth + 1) {
+  if (main.scrollWidth > W + 1) {
     const wide = Array.from(article.querySelectorAll('*')).filter(el =>
-      el.getBoundingClientRect().right > window.innerWidth + 1 &&
+      el.getBoundingClientRect().right > W + 1 &&
       !el.closest('.pst-scrollable-table-container, .table-wrapper, div.math, .dt-container, ' +
                   '.cell_output .output, pre, .highlight'));
     const leaf = wide.filter(el => !wide.some(o => o !== el && el.contains(o)))[0];
-    out.push(`the page is ${main.scrollWidth} px wide in a ${window.innerWidth} px window` +
+    out.push(`the page is ${main.scrollWidth} px wide in a ${W} px window` +
              (leaf ? `, e.g. ${name(leaf)}` : ''));
   }
   for (const el of article.querySelectorAll('*')) {
@@ -159,7 +162,7 @@ PHONE_JS = r"""() => {
     const w = m.scrollWidth, cw = box.clientWidth;
     const scrolls = ['auto', 'scroll'].includes(getComputedStyle(m).overflowX) ||
                     ['auto', 'scroll'].includes(getComputedStyle(box).overflowX);
-    if (!scrolls && (m.getBoundingClientRect().right > window.innerWidth + 1 || w > cw + 1))
+    if (!scrolls && (m.getBoundingClientRect().right > W + 1 || w > cw + 1))
       out.push(`display equation ${name(box)} is ${w} px wide in ${cw} px and does not scroll`);
   }
   for (const c of article.querySelectorAll('figcaption, caption')) {
@@ -167,7 +170,7 @@ PHONE_JS = r"""() => {
     if (c.tagName === 'CAPTION' && c.closest('.pst-scrollable-table-container, .table-wrapper'))
       continue;
     const r = c.getBoundingClientRect();
-    if (r.width > window.innerWidth + 1 || c.scrollWidth > c.clientWidth + 1)
+    if (r.width > W + 1 || c.scrollWidth > c.clientWidth + 1)
       out.push(`caption ${name(c)} is ${Math.round(Math.max(r.width, c.scrollWidth))} px wide`);
   }
   for (const td of article.querySelectorAll('td, th')) {
@@ -412,7 +415,7 @@ def main(build=Path("book/_build/html"), shots=Path("book/_build/screenshots")) 
             page, errors = open_page(phone, f"{base}/{name}")
             wait_for_math(page, failures, name)
             page.wait_for_timeout(300)
-            for msg in page.evaluate(PHONE_JS):
+            for msg in page.evaluate(PHONE_JS, PHONE["width"]):
                 soft.append(f"{name} at {PHONE['width']} px: {msg}")
             for page_name, shot in PHONE_SHOTS:
                 if page_name == name:

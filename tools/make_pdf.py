@@ -27,10 +27,12 @@ from __future__ import annotations
 import datetime
 import html
 import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
+import time
 import unicodedata
 from pathlib import Path
 
@@ -50,7 +52,8 @@ PRINT_CSS = """
 .bd-footer-content, .prev-next-area, .footer-article, .bd-header-announcement, #pst-back-to-top,
 .headerlink, .search-button-field, .sidebar-toggle, .toggle-secondary-sidebar,
 .bd-search, .theme-switch-button, .dropdown-download-buttons, .article-header-buttons,
-.dtsp-panesContainer, .dt-search, .anim-controls, .admonition.tip, #jb-print-docs-body
+.dtsp-panesContainer, .dt-search, .dt-buttons, .anim-controls, .admonition.tip,
+#jb-print-docs-body
   { display: none !important; }
 html, body { font-size: 10pt !important; }
 .bd-page-width, .bd-main, .bd-container, .bd-container__inner, .bd-article-container,
@@ -69,24 +72,46 @@ table td, table th { white-space: normal !important; overflow-wrap: break-word !
   padding: 2px 4px !important; }
 table a[href*="#equation-"], table .math, table mjx-container { white-space: nowrap !important; }
 .pst-scrollable-table-container, .table-wrapper { overflow: visible !important; }
+/* the scorecard: the claim's words get the room (its id, chapter and kind are short) */
+table.flexwing-tool th:nth-child(2) { width: 36% !important; }
 img { max-width: 100% !important; height: auto !important; page-break-inside: avoid; }
 figure, .figure, tr, div.math, mjx-container[display="true"]
   { page-break-inside: avoid; break-inside: avoid; }
 mjx-container[display="true"] { overflow: visible !important; background: none !important; }
 h1, h2, h3 { page-break-after: avoid; break-after: avoid; }
+/* the theme's print style hides the page's first heading, since its own print header (hidden
+   above) repeats it: every chapter then opened without its title */
+.bd-main .bd-content .bd-article h1:first-of-type { display: block !important; }
+.bd-article h1 { font-size: 2em !important; margin: 0 0 0.8em !important; }
+/* a hidden code cell's "Show code cell source" bar: a control, not content, on paper */
+details.hide { display: none !important; }
+/* a code block wraps its long lines instead of running past the margin (where print cuts) */
+pre { white-space: pre-wrap !important; overflow-wrap: anywhere !important;
+      overflow: visible !important; }
 a { color: inherit !important; text-decoration: none !important; }
 """
 
-#: A display equation wider than the printed column is set in smaller type until it fits
-#: (MathJax 3 does not break lines); a figure of the screen's width is scaled to the column.
+#: A display equation wider than the printed column, or than the box it sits in (a list item,
+#: a finding box), is set in smaller type until it fits (MathJax 3 does not break lines); a
+#: figure of the screen's width is scaled to the column.
 FIT_JS = """() => {
   const col = document.querySelector('article.bd-article') || document.body;
-  const width = col.getBoundingClientRect().width;
+  const colWidth = col.getBoundingClientRect().width;
   let n = 0;
   for (const m of col.querySelectorAll('mjx-container[display="true"]')) {
+    const box = m.parentElement, cs = getComputedStyle(box);
+    // the equation's number ("(5.1)") shares the row with it
+    const others = Array.from(box.children).filter(c => c !== m && c.getClientRects().length)
+                        .reduce((s, c) => s + c.getBoundingClientRect().width, 0);
+    const room = Math.min(colWidth, box.clientWidth - parseFloat(cs.paddingLeft) -
+                                    parseFloat(cs.paddingRight)) - (others ? others + 16 : 0);
     const w = m.firstElementChild ? m.firstElementChild.getBoundingClientRect().width
                                   : m.scrollWidth;
-    if (w > width) { m.style.fontSize = `${Math.floor(100 * width / w) - 1}%`; n++; }
+    if (w > room) {  // MathJax scales its own font size; the fit scales that size
+      const size = parseFloat(getComputedStyle(m).fontSize);
+      m.style.fontSize = `${(size * room / w * 0.98).toFixed(2)}px`;
+      n++;
+    }
   }
   return n;
 }"""
@@ -96,20 +121,28 @@ OVERFLOW_JS = """() => {
   const width = col.getBoundingClientRect().width;
   const left = col.getBoundingClientRect().left;
   const out = [];
-  for (const el of col.querySelectorAll('table, img, mjx-container[display="true"], p, li, pre')) {
+  for (const el of col.querySelectorAll('table, img, mjx-container[display="true"], ' +
+                                        'span.eqno, p, li, pre')) {
     const r = el.getBoundingClientRect();
-    if (r.width > width + 2 || r.left < left - 2) {
+    if (r.width > width + 2 || r.left < left - 2 || r.right > left + width + 2) {
       const cap = el.closest('figure, table')?.querySelector('caption, figcaption');
       out.push(`${el.tagName.toLowerCase()} ${Math.round(r.width)} px at ${Math.round(r.left)}` +
                ` > column ${Math.round(width)} px at ${Math.round(left)}` +
                (cap ? ` ("${cap.innerText.slice(0, 60)}")` : ''));
     }
   }
+  // content wider than its box: on screen it scrolls; on paper the part past the box is lost
+  for (const el of col.querySelectorAll('pre, div.highlight, .cell_output, ' +
+                                        '.pst-scrollable-table-container, .table-wrapper')) {
+    if (el.scrollWidth > el.clientWidth + 2 && el.clientWidth > 0)
+      out.push(`${el.tagName.toLowerCase()}.${el.className.split(' ')[0]} holds ` +
+               `${el.scrollWidth} px in ${el.clientWidth} px: "${el.innerText.trim().slice(0, 50)}"`);
+  }
   return out;
 }"""
 
 #: The printed page's text, in runs that must reach the PDF's text layer unchanged: the text
-#: of paragraphs, list items, captions, headings and table cells, split at math, badges and
+#: of paragraphs, list items, captions, headings, table cells and code blocks, split at math, badges and
 #: hidden elements (their text is typeset, placed apart by the text layer, or not printed);
 #: each run as [text, whether it is in a table].
 TEXT_JS = r"""() => {
@@ -120,9 +153,10 @@ TEXT_JS = r"""() => {
                                   '.sd-badge') ||
                        el.getClientRects().length === 0 ||
                        getComputedStyle(el).visibility === 'hidden';
-  const blocks = col.querySelectorAll('p, li, figcaption, caption, h1, h2, h3, td, th, dt, dd');
+  const blocks = col.querySelectorAll('p, li, figcaption, caption, h1, h2, h3, td, th, dt, dd, ' +
+                                      'pre');
   for (const b of blocks) {
-    if (b.querySelector('p, li, td') || skip(b)) continue;
+    if (b.querySelector('p, li, td, pre') || skip(b)) continue;
     let cur = '';
     const cell = !!b.closest('table');
     const walk = (n) => {
@@ -160,13 +194,13 @@ def _words(text: str) -> list[str]:
 MAX_PIECES = 4
 
 
-def _match_from(words: list[str], toks: list[str], j: int, slack: int) -> bool:
-    """``words`` in order in ``toks`` from ``toks[j]`` on, with at most ``slack`` other tokens
-    between them in all (typeset math, a neighbouring table cell) and a word broken across
-    lines (at a hyphen, or a code name at its dots: up to :data:`MAX_PIECES` lines) read as
-    one."""
+def _match_from(words: list[str], toks: list[str], j: int, slack: int) -> int:
+    """How many of ``words``, in order, are in ``toks`` from ``toks[j]`` on, with at most
+    ``slack`` other tokens between them in all (typeset math, a neighbouring table cell) and a
+    word broken across lines (at a hyphen, or a code name at its dots: up to
+    :data:`MAX_PIECES` lines) read as one; ``len(words)`` when all are."""
     skipped = 0
-    for w in words:
+    for i, w in enumerate(words):
         while j < len(toks):
             n = next((k for k in range(1, MAX_PIECES + 1)
                       if "".join(toks[j:j + k]) == w and j + k <= len(toks)), 0)
@@ -176,17 +210,18 @@ def _match_from(words: list[str], toks: list[str], j: int, slack: int) -> bool:
             j += 1
             skipped += 1
             if skipped > slack:
-                return False
+                return i
         else:
-            return False
-    return True
+            return i
+    return len(words)
 
 
-def lost_text(runs: list[str], pages: list[str]) -> list[tuple[str, int]]:
-    """The runs of HTML text whose words are not all in the PDF's text layer, in order, letter
-    for letter (other tokens may come between them: math typeset in the PDF's own order, a
-    neighbouring cell of a table), each with the page (1-based) where its first word is.
-    A word cut at a margin loses letters, so the run is lost."""
+def lost_text(runs: list[str], pages: list[str]) -> list[tuple[str, int, str]]:
+    """The runs of HTML text whose words are not all in the PDF's text (in reading order,
+    :func:`pdf_pages_text`), in order, letter for letter (other tokens may come between them:
+    math, a neighbouring cell of a table), each with the page (1-based) where its first word
+    is and the word where the match stops. A word cut at a margin loses letters, so the run is
+    lost."""
     toks, page_of = [], []
     for k, text in enumerate(pages):
         w = _words(text)
@@ -205,41 +240,120 @@ def lost_text(runs: list[str], pages: list[str]) -> list[tuple[str, int]]:
         if len(words[0]) > 1 and not starts:  # the first word may be broken over lines
             starts = [j for j in range(len(toks) - 1)
                       if words[0].startswith(toks[j] + toks[j + 1])]
-        if any(_match_from(words, toks, j, slack) for j in starts):
-            continue
-        lost.append((" ".join(run.split())[:90], page_of[starts[0]] if starts else 0))
+        best = max((_match_from(words, toks, j, slack) for j in starts), default=0)
+        if best < len(words):
+            lost.append((" ".join(run.split())[:90], page_of[starts[0]] if starts else 0,
+                         words[best]))
     return lost
 
 
-def lost_words(runs: list[str], pages: list[str]) -> list[tuple[str, int]]:
-    """The runs of a table's cells with a word that is nowhere in the PDF's text layer of
-    these pages, neither whole nor as pieces printed on consecutive lines. Cells are checked
-    word by word, not in order as :func:`lost_text` does: the text layer reads a table's row
-    across its cells line by line, interleaving them. A word cut at a margin is still caught
-    unless the same cut word happens to be printed elsewhere in the chapter."""
+#: where a word may break over lines: after a hyphen, dot, underscore, slash or dash
+_BREAK = re.compile(r"(?<=[-._/\u2013\u2014])")
+#: how many other tokens may come between two lines of a table cell in reading order (the
+#: row's other cells, on the same printed line)
+CELL_GAP = 40
+
+
+def _pieces_in_order(segments: list[str], toks: list[str], where: dict[str, list[int]]) -> bool:
+    """Whether ``segments`` (a word split at its break points, letters only) are printed as
+    lines of one cell: consecutive groups of them, each a token, in reading order with at most
+    :data:`CELL_GAP` other tokens between one and the next."""
+    def rest(i: int, after: int) -> bool:
+        if i == len(segments):
+            return True
+        for k in range(len(segments), i, -1):
+            for j in where.get("".join(segments[i:k]), []):
+                if after < j <= after + CELL_GAP + 1 and rest(k, j):
+                    return True
+        return False
+
+    return any(rest(k, j) for k in range(len(segments), 0, -1)
+               for j in where.get("".join(segments[:k]), []))
+
+
+def lost_words(runs: list[str], pages: list[str],
+               order: list[str] | None = None) -> list[tuple[str, int, str]]:
+    """The runs of a table's cells with a word that is nowhere in the PDF's text of these
+    pages, neither whole nor as pieces printed on consecutive lines, each with the page of its
+    first word and the first word missing. Cells are checked word by word, not in order as
+    :func:`lost_text` does: the text reads a table's row across its cells line by line,
+    interleaving them. A word broken at its hyphens, dots or underscores over lines of a
+    narrow cell (``design.`` / ``planform_`` / ``mm``) is found as those pieces in reading
+    order (``order``: the pages in reading order, :func:`pdf_pages_text`; ``pages`` when not
+    given), the row's other cells between them. A word cut at a margin is still caught unless
+    the same cut word happens to be printed elsewhere in the chapter."""
     toks = [w for text in pages for w in _words(text)]
     have = set(toks)
     joined = {"".join(toks[j:j + k]) for k in range(2, MAX_PIECES + 1)
               for j in range(len(toks) - k + 1)}
+    seq = [w for text in (order if order is not None else pages) for w in _words(text)]
+    where: dict[str, list[int]] = {}
+    for j, t in enumerate(seq):
+        where.setdefault(t, []).append(j)
 
-    def found(w: str) -> bool:
-        return (w in have or w in joined
-                or any(w[:i] in have and w[i:] in have for i in range(1, len(w))))
+    def found(raw: str) -> bool:
+        w = letters(raw)
+        if (w in have or w in joined
+                or any(w[:i] in have and w[i:] in have for i in range(3, len(w) - 2))):
+            return True
+        segments = [p for p in (letters(x) for x in _BREAK.split(raw)) if p]
+        return len(segments) > 1 and _pieces_in_order(segments, seq, where)
 
     lost = []
     for run in runs:
         words = _words(run)
         if len("".join(words)) < MIN_RUN:
             continue
-        if not all(found(w) for w in words):
+        missing = next((raw for raw in run.split() if letters(raw) and not found(raw)), None)
+        if missing is not None:
             first = next((k + 1 for k, text in enumerate(pages)
                           if words[0] in _words(text)), 0)
-            lost.append((" ".join(run.split())[:90], first))
+            lost.append((" ".join(run.split())[:90], first, letters(missing)))
     return lost
 
 
+_WORD = re.compile(r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="([\d.]+)">'
+                   r'([^<]*)</word>')
+
+
+def reading_order(words: list[tuple[float, float, float, float, str]]) -> str:
+    """A page's words (xMin, yMin, xMax, yMax, text) as the reader reads them: lines top to
+    bottom, each left to right. A word belongs to a line when their boxes overlap vertically by
+    half the smaller height, so a superscript, a subscript or a badge stays in its line (the
+    text layer's own order, ``pdftotext`` without ``-bbox``, moves them, and the words after
+    them, lines away, and joins a word ending in a hyphen to whatever starts the next line)."""
+    lines: list[list] = []  # [top, bottom, [(x, text), ...]]
+    for x0, y0, _x1, y1, text in sorted(words, key=lambda w: (w[1], w[0])):
+        for line in reversed(lines[-8:]):
+            overlap = min(y1, line[1]) - max(y0, line[0])
+            if overlap >= 0.5 * min(y1 - y0, line[1] - line[0]):
+                line[0], line[1] = min(line[0], y0), max(line[1], y1)
+                line[2].append((x0, text))
+                break
+        else:
+            lines.append([y0, y1, [(x0, text)]])
+    lines.sort(key=lambda line: line[0])
+    return "\n".join(" ".join(t for _x, t in sorted(line[2])) for line in lines)
+
+
 def pdf_pages_text(pdf: Path) -> list[str]:
-    """Each page's text layer (``pdftotext``; pages are separated by form feeds)."""
+    """Each page's text, in reading order (:func:`reading_order` of the word boxes that
+    ``pdftotext -bbox`` reads from the PDF's text layer)."""
+    out = subprocess.run(["pdftotext", "-bbox", "-enc", "UTF-8", str(pdf), "-"], check=True,
+                         capture_output=True, text=True).stdout
+    pages = []
+    for chunk in out.split("<page ")[1:]:
+        words = [(float(a), float(b), float(c), float(d), html.unescape(t))
+                 for a, b, c, d, t in _WORD.findall(chunk) if t.strip()]
+        pages.append(reading_order(words))
+    return pages
+
+
+def pdf_flow_text(pdf: Path) -> list[str]:
+    """Each page's text as ``pdftotext`` reads it without ``-bbox``: in its blocks, so that a
+    table cell's lines stay together (in reading order a row's cells interleave, line by line,
+    and a code name broken over three lines of a narrow cell is no longer three pieces in a
+    row)."""
     out = subprocess.run(["pdftotext", "-enc", "UTF-8", str(pdf), "-"], check=True,
                          capture_output=True, text=True).stdout
     pages = out.split("\f")
@@ -394,6 +508,7 @@ def main(build=ROOT / "book" / "_build" / "html",
             if not (build / f"{name}.html").exists():
                 failures.append(f"{name}.html: in _toc.yml but not built")
                 continue
+            t0 = time.monotonic()
             page = context.new_page()
             page.goto(f"{base}/{name}.html", wait_until="load", timeout=120000)
             try:  # a page that keeps a request open (an animation) never idles
@@ -414,16 +529,22 @@ def main(build=ROOT / "book" / "_build" / "html",
             heads = page.evaluate("Array.from(document.querySelectorAll('article h2'))"
                                   ".map(h => h.innerText.replace('#', '').trim())")
             runs = page.evaluate(TEXT_JS)
+            if os.environ.get("PDF_KEEP"):
+                import json
+                (tmp / f"{name}.runs.json").write_text(json.dumps(runs))
             pdf = tmp / f"{len(parts):02d}-{name}.pdf"
             page.pdf(path=str(pdf), format="A4", print_background=True, margin=MARGIN)
             page.close()
             text = pdf_pages_text(pdf)
             prose = [r for r, in_table in runs if not in_table]
             cells = [r for r, in_table in runs if in_table]
-            for run, at in lost_text(prose, text) + lost_words(cells, text):
+            cell_text = text + pdf_flow_text(pdf)  # a cell's words in either reading
+            for run, at, word in (lost_text(prose, text) +
+                                  lost_words(cells, cell_text, order=text)):
                 failures.append(f"{name}.html: text lost in print near its PDF page {at}: "
-                                f"{run!r}")
+                                f"{run!r} (not printed in its place: {word!r})")
             parts.append((name, title, heads, pdf, len(PdfReader(pdf).pages), text))
+            print(f"{name:16s} {parts[-1][4]:3d} pages {time.monotonic() - t0:5.1f} s", flush=True)
         title_pdf = print_html(context, title_html(facts), tmp / "title.pdf")
         # contents: the first chapter page is page 1 (the title page and the contents are
         # front matter, unnumbered), so the contents' own length changes no number
@@ -459,7 +580,10 @@ def main(build=ROOT / "book" / "_build" / "html",
     writer.page_mode = "/UseOutlines"
     with open(out, "wb") as fh:
         writer.write(fh)
-    shutil.rmtree(tmp, ignore_errors=True)
+    if os.environ.get("PDF_KEEP"):
+        print(f"parts kept in {tmp}")
+    else:
+        shutil.rmtree(tmp, ignore_errors=True)
     for f in failures:
         print("FAIL", f, file=sys.stderr)
     print(f"wrote {out}: {n_front} front pages and {k} numbered pages of {len(parts)} "
