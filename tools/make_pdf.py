@@ -19,7 +19,9 @@ Checks (exit status 1 on any failure):
   loses letters there, so it fails.
 
 Usage: python tools/make_pdf.py [BUILD_DIR] [OUT_PDF]
-(``PAGES=intro,spanwise`` prints only those pages, for a quicker look.)
+(``PAGES=intro,spanwise`` prints only those pages, for a quicker look; ``PDF_KEEP=1`` keeps
+each page's PDF and its HTML text runs in the temporary directory it names, to study a
+reported loss.)
 """
 
 from __future__ import annotations
@@ -569,9 +571,9 @@ def main(build=ROOT / "book" / "_build" / "html",
     for _name, title, heads, pdf, n, text in parts:
         first = len(writer.pages)
         writer.append(str(pdf), outline_item=None)
-        parent = writer.add_outline_item(title, first)
+        parent = writer.add_outline_item(title=title, page_number=first)
         for h, p in zip(heads, section_pages(text, heads), strict=True):
-            writer.add_outline_item(h, first + p, parent=parent)
+            writer.add_outline_item(title=h, page_number=first + p, parent=parent)
         for i in range(n):
             writer.pages[first + i].merge_page(feet[k])
             k += 1
