@@ -45,8 +45,9 @@ FIXTURE = {
     "design.h_f": (0.1, "input", "0.1", "mm"),
     "coupled.no_outperform": (0.9999, "reproduced", "< 1", "max range / control range"),
     "tunnel.flutter_faster": (2.0, "reproduced", "> 1", "1"),
-    "ext.added_mass.control.beta": (35.0, "differs", "43", "deg"),
-    "ext.added_mass.control.range": (1.3, "differs", "1", "m"),
+    "ext.added_mass.control.beta": (43.0, "reproduced", "43", "deg"),
+    "ext.added_mass.tau_linear": (1.0, "differs", "0.16", "s"),
+    "ext.added_mass.chordwise_tumble": (0.75, "differs", "1", "1"),
     "flight.tips075.gain": (15.0, "reproduced", "≈ 15", "%"),
     "flight.tips075.dbeta": (4.0, "differs", "≈ 5", "deg"),
     "span.significant_decrease": (0.2, "reproduced", "< 0.9", "1"),
@@ -207,12 +208,35 @@ def test_the_thesis_and_the_boxes_read_the_paper_numbers_from_the_rows():
     assert "15 % farther" in findings.thesis(df) and "1.15 m against 1 m" in findings.thesis(df)
     df.loc[df["id"] == "flight.tips075.gain", "paper"] = "≈ 12"
     assert "12 % farther" in findings.thesis(df)
+    counts = {"by_kind": {"model": {"reproduced": 2, "differs": 1},
+                          "erratum": {"differs": 1}}, "claims": 4, "restatements": 1}
     for chapter in findings.CHAPTERS:
-        box = findings.box_markdown(fixture(), chapter, {"reproduced": 2, "differs": 1})
+        box = findings.box_markdown(fixture(), chapter, counts)
         assert box.startswith("**The paper claims.**") and "**How sure.**" in box
-        assert "Of the 3 claims this chapter tests, 2 are reproduced, 1 differ" in box
+        assert ("Of the 4 claims this chapter tests (1 row restating a root discrepancy "
+                "counted with its root), by kind: checks of the paper's text for slips (1): "
+                "1 differs; the paper's model and derivations (3): 2 are reproduced and "
+                "1 differs.") in box
     with pytest.raises(KeyError, match="no finding box"):
         findings.box_markdown(fixture(), "no_such_chapter")
+
+
+def test_chapter_counts_fold_a_root_and_split_by_kind():
+    """A chapter's counts: by kind, the rows of one root counted once with the lead's verdict
+    (the first row's when the lead is not in the chapter)."""
+    root = next(iter(claims.roots().values()))
+    other = next(c.id for c in claims.load() if c.root == root.id and c.id != root.lead)
+    df = pd.DataFrame({"id": [root.lead, other, "x.a", "x.b"], "role": ["claim"] * 4,
+                       "kind": ["measurement", "measurement", "model", "erratum"],
+                       "root": [root.id, root.id, "", ""],
+                       "verdict": ["differs", "reproduced", "reproduced", "differs"]})
+    c = claims.chapter_counts(df)
+    assert c["claims"] == 3 and c["restatements"] == 1
+    assert c["by_kind"]["measurement"] == {"differs": 1}
+    c = claims.chapter_counts(df.iloc[1:])  # the lead is elsewhere: the first row stands
+    assert c["by_kind"]["measurement"] == {"reproduced": 1} and c["restatements"] == 0
+    c = claims.chapter_counts(df.iloc[[0, 1, 0]].assign(id=[root.lead, other, "dup"]))
+    assert c["claims"] == 1 and c["restatements"] == 2
 
 
 def test_counts_by_kind_count_only_claims_each_row_once():
@@ -297,6 +321,26 @@ def test_the_front_page_counts_fold_the_roots_and_keep_the_paper_apart():
     assert f"{others} claims about" in sentence
 
 
+def test_the_fold_clause_says_which_model_folds_and_which_does_not():
+    """The buckling finding's fold clause is built from each model's fold threshold: a model
+    that folds no base is named among those that do not, one that folds is named with its
+    threshold, and the centre-of-mass threshold is stated either way."""
+    folds = {"flight": {"printed": 0.0, "centre-of-mass": 0.0, "coupled": 0.0,
+                        "derived": 0.625}, "free body": 0.022}
+    text = findings.fold_clause(folds)
+    assert "no flexible-base hinge folds in the paper's model (printed hinge terms), the " \
+           "centre-of-mass variant or the coupled model" in text
+    assert "derived hinge-on-axis variant folds every base up to $L_r/L$ = 0.625" in text
+    assert "0.022" in text
+    flipped = findings.fold_clause({"flight": {"printed": 0.3, "coupled": 0.0},
+                                    "free body": 0.0})
+    assert "the paper's model (printed hinge terms) folds every base up to $L_r/L$ = 0.3" \
+        in flipped and "no base would fold" in flipped
+    r = findings.Rows(fixture())
+    assert findings.fold_clause(folds) in findings.buckling(r, folds).text
+    assert "fold" not in findings.buckling(r).text
+
+
 def test_the_front_pages_first_screen_follows_the_verdicts():
     """The three findings in short are built from the rows: a changed verdict rewrites them."""
     score = claims.evaluate()
@@ -310,3 +354,13 @@ def test_the_front_pages_first_screen_follows_the_verdicts():
     out = findings.in_short(moved)
     assert "has a wing beat the control (**differs**)" in out
     assert "unlike the paper's own model" in out and "unlike" not in text
+
+
+def test_a_verdict_that_turns_at_twice_its_threshold_says_so():
+    rows = fixture(**{"chord.beta_equal": (2.2, "differs")})
+    rows["verdict at double"] = rows["verdict"]
+    text = findings.chordwise(findings.Rows(rows)).text
+    assert "spread 2.2° against the 2°" in text and "twice" not in text
+    rows.loc[rows["id"] == "chord.beta_equal", "verdict at double"] = "reproduced"
+    text = findings.chordwise(findings.Rows(rows)).text
+    assert "allows, **differs**; **reproduced** at twice that)" in text

@@ -204,13 +204,46 @@ def bending_direction(r: Rows) -> Finding:
         "fig-bending-direction", "Spanwise flexibility, which way do they bend", chapter='spanwise')
 
 
-def buckling(r: Rows, fold_below: float | None = None) -> Finding:
+#: The models whose flights the buckling finding asks whether a base hinge folds, in the
+#: order the finding names them: the paper's model, the consistent ones, then the variant.
+FOLD_WORDS = {"printed": "the paper's model (printed hinge terms)",
+              "centre-of-mass": "the centre-of-mass variant",
+              "coupled": "the coupled model",
+              "derived": "flexwing's derived hinge-on-axis variant"}
+
+
+def join_words(words: list) -> str:
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def fold_clause(folds: dict) -> str:
+    """What the models say of a folding base hinge: ``folds`` = {"flight": {model (a key of
+    ``FOLD_WORDS``): largest L_r/L whose hinge folds in flight, 0 when none does},
+    "free body": largest L_r/L at which the centre-of-mass (free-body) divergence threshold
+    is exceeded at the top of the measured tumbling rate, 0 when none}."""
+    flight = folds["flight"]
+    none = [FOLD_WORDS[m] for m in FOLD_WORDS if m in flight and flight[m] <= 0]
+    some = [(FOLD_WORDS[m], flight[m]) for m in FOLD_WORDS if m in flight and flight[m] > 0]
+    parts = []
+    if none:
+        parts.append(f"in flight no flexible-base hinge folds in {join_words(none)}")
+    free = folds.get("free body", 0.0)
+    parts.append("about the centre of mass (the free-body threshold) "
+                 + (f"only bases below $L_r/L$ ≈ {free:.2g} would fold at the top of the "
+                    f"measured tumbling rate" if free > 0 else
+                    "no base would fold at the top of the measured tumbling rate"))
+    for name, thr in some:
+        parts.append(f"{name} folds every base up to $L_r/L$ = {thr:.3g}"
+                     + (", which follows from its taking the hinge to sit on the spin axis"
+                        if "hinge-on-axis" in name else ""))
+    return "; ".join(parts)
+
+
+def buckling(r: Rows, folds: dict | None = None) -> Finding:
+    """The buckling finding; ``folds`` (:func:`fold_clause`), when given, adds what each
+    model's flights and the centre-of-mass threshold say of a folding base hinge."""
     nb = r.value("scaling.buckling")
-    fold = ""
-    if fold_below is not None and fold_below > 0:
-        fold = (f"; only flexwing's derived hinge-on-axis variant folds a flexible base "
-                f"(below $L_r/L$ ≈ {fold_below:.2f}), which neither the printed hinge terms "
-                f"nor the coupled model do")
+    fold = f"; {fold_clause(folds)}" if folds else ""
     return Finding(
         f"By the paper's measure no wing is near inertial buckling: the largest "
         f"$(F_c/F_e)^{{1/4}}$ is {nb:.2f}, {'below' if nb < 4.73 else 'above'} the threshold "
@@ -246,9 +279,13 @@ def chordwise(r: Rows) -> Finding:
     trend = ("shorten the flight steadily as the moment of inertia grows"
              if r.holds("chord.monotonic_edges") else
              "do not shorten the flight steadily as the moment of inertia grows")
+    v_eq = r.verdict("chord.beta_equal")
+    near = ("; **reproduced** at twice that" if v_eq == "differs"
+            and r("chord.beta_equal").get("verdict at double") == "reproduced" else "")
     return Finding(
         f"Moving mass along the chord leaves the terminal descent angle nearly unchanged (spread "
-        f"{spread:.1f}°, {verdict_words(r.verdict('chord.beta_equal'))}) but at {mean:.1f}° "
+        f"{spread:.1f}° against the 2° the paper's '43 ± 1°' allows, {verdict_words(v_eq)}"
+        f"{near}) but at {mean:.1f}° "
         f"rather than 43 ± 1° ({verdict_words(r.verdict('chord.beta_value'))}); thick edges "
         f"{trend} ({verdict_words(r.verdict('chord.monotonic_edges'))}).", "tbl-chord-claims",
         "Chordwise mass layout", chapter='chordwise')
@@ -323,13 +360,17 @@ def tunnel_flutter(r: Rows) -> Finding:
 
 
 def added_mass(r: Rows) -> Finding:
-    b, x = r.value("ext.added_mass.control.beta"), r.value("ext.added_mass.control.range")
+    b, tau = r.value("ext.added_mass.control.beta"), r.value("ext.added_mass.tau_linear")
+    share = r.value("ext.added_mass.chordwise_tumble")
     return Finding(
-        f"With added mass (an extension) the control wing descends at β = {b:.1f}° and lands "
-        f"{x:.2f} m away, against the measured 43° and 1 m "
-        f"({verdict_words(r.verdict('ext.added_mass.control.beta'))}, "
-        f"{verdict_words(r.verdict('ext.added_mass.control.range'))}): the paper's five "
-        f"coefficients were fitted to a model without it.",
+        f"Refitted to the control's measurements without counting the lift's moment twice "
+        f"(added mass, no separate centre-of-pressure torque; an extension), the plate reaches "
+        f"the measured angle (β = {b:.0f}°, fitted), but out of sample its chordwise transients "
+        f"level off at τ₀ = {tau:g} s against the scaling law's "
+        f"{r('ext.added_mass.tau_linear')['paper']} s "
+        f"({verdict_words(r.verdict('ext.added_mass.tau_linear'))}) and "
+        f"{100 * share:.0f} % of the chordwise band-grid wings tumble: added mass does not "
+        f"close the transient discrepancy.",
         "tbl-am-claims", "Added mass", chapter="added_mass")
 
 
@@ -379,16 +420,17 @@ USED_IDS = ("flight.control.beta", "flight.V", "flight.Omega", "flight.control.r
             "table1.I_star", "design.Cy_formula", "table1.Cy", "chord.beta_equal",
             "chord.beta_value", "chord.monotonic_edges", "s_chord.transition",
             "main.transition", "s_stiff.K_h", "coupled.no_outperform", "tunnel.flutter_faster",
-            "ext.added_mass.control.beta", "ext.added_mass.control.range",
+            "ext.added_mass.control.beta", "ext.added_mass.tau_linear",
+            "ext.added_mass.chordwise_tumble",
             "flight.tips075.gain", "span.significant_decrease", "ext.central.flutter_in_flight",
             "ext.central.flexibility_coupled", "ext.central.extension_top",
             "ext.central.resolution",
             "ext.central.flexibility_calibrated")
 
 
-def _call(f, rows: Rows, fold_below: float | None, load_moved: list | None = None):
+def _call(f, rows: Rows, folds: dict | None, load_moved: list | None = None):
     if f is buckling:
-        return f(rows, fold_below)
+        return f(rows, folds)
     return f(rows, load_moved) if f is coupled_model else f(rows)
 
 
@@ -422,16 +464,16 @@ def counts_sentence(score: pd.DataFrame) -> str:
         f"own model misses too)" + (f"; and {tail}" if tail else "") + ".")
 
 
-def findings(score: pd.DataFrame, fold_below: float | None = None,
+def findings(score: pd.DataFrame, folds: dict | None = None,
              load_moved: list | None = None) -> list[Finding]:
     """Every front-page finding, most important first, built from ``score`` (the output of
-    ``claims.evaluate()``) and, for the buckling finding, ``fold_below``: the L_r/L below which
-    a flexible base's hinge folds in flexwing's derived-terms variant
-    (``studies.paper.fold_threshold(..., "derived")``), when given; the finding attributes it to
-    that variant; and, for the coupled model's finding, ``load_moved`` (:func:`moved_by_choice`
-    of ``claims.load_sensitivity()``), when given."""
+    ``claims.evaluate()``) and, for the buckling finding, ``folds`` (:func:`fold_clause`;
+    ``flexwing.present.book.fold_summary()``), when given: where a flexible base's hinge folds
+    in each model's flights, each fold attributed to its model; and, for the coupled model's
+    finding, ``load_moved`` (:func:`moved_by_choice` of ``claims.load_sensitivity()``), when
+    given."""
     rows = Rows(score)
-    return [_call(f, rows, fold_below, load_moved) for f in FINDINGS]
+    return [_call(f, rows, folds, load_moved) for f in FINDINGS]
 
 
 def moved_by_choice(table: pd.DataFrame) -> list:
@@ -445,11 +487,11 @@ def moved_by_choice(table: pd.DataFrame) -> list:
     return [c for c, m in zip(table["claim"], moved, strict=True) if m]
 
 
-def markdown(score: pd.DataFrame, fold_below: float | None = None,
+def markdown(score: pd.DataFrame, folds: dict | None = None,
              load_moved: list | None = None) -> str:
     """The findings as a numbered MyST list, each linked to the section that shows it."""
     out = []
-    for k, f in enumerate(findings(score, fold_below, load_moved), 1):
+    for k, f in enumerate(findings(score, folds, load_moved), 1):
         out.append(f"{k}. {f.text} → {_link(f)}")
     return "\n".join(out)
 
@@ -592,6 +634,12 @@ def _said(tot: pd.Series) -> str:
     said = [f"{int(tot[v])} {(VERDICT_PHRASES_ONE if int(tot[v]) == 1 else VERDICT_PHRASES)[v]}"
             for v in tot.index if tot[v]]
     return ", ".join(said[:-1]) + (" and " if len(said) > 1 else "") + said[-1] if said else ""
+
+
+def verdict_phrase(counts: dict) -> str:
+    """The verdicts of ``counts`` ({verdict: n}, as :func:`counts`) in words: "58 are
+    reproduced, 30 differ and 1 is an ambiguous reading of the text"."""
+    return _said(pd.Series({v: int(counts.get(v, 0)) for v in COUNTED}))
 
 
 def verdicts_sentence(counts: pd.DataFrame) -> str:
@@ -748,41 +796,56 @@ CHAPTERS: dict[str, Chapter] = {
         lambda r: ("Nothing directly: this chapter asks what the control-wing and chordwise "
                    "results become when the plate carries the air it accelerates, as in the "
                    "Andersen–Pesavento–Wang model."),
-        lambda r: ("An extension checked against a public implementation of the published "
-                   "equations; the paper's coefficients were fitted without added mass, so a "
-                   "difference here is no verdict on the paper's model.")),
+        lambda r: ("An extension: the added-mass plate is refitted to the control's "
+                   "measurements without the paper's separate centre-of-pressure torque, and "
+                   "checked against a public MATLAB implementation of APW's equations and a "
+                   "transcription of APW's paper, not against the paper itself; a difference "
+                   "here is no verdict on the paper's model.")),
 }
 
 
 def chapter_findings(score: pd.DataFrame, chapter: str,
-                     fold_below: float | None = None,
+                     folds: dict | None = None,
                      load_moved: list | None = None) -> list[Finding]:
     """The findings of ``chapter`` (front-page ones first, in their order)."""
     rows = Rows(score)
-    return [f for f in (_call(g, rows, fold_below, load_moved) for g in FINDINGS + CHAPTER_ONLY)
+    return [f for f in (_call(g, rows, folds, load_moved) for g in FINDINGS + CHAPTER_ONLY)
             if f.chapter == chapter]
 
 
-def box_markdown(score: pd.DataFrame, chapter: str, counts: dict[str, int] | None = None,
-                 fold_below: float | None = None, evidence: str = "",
+def tally_sentence(counts: dict) -> str:
+    """A chapter's verdict counts in one sentence, by kind of claim, a root discrepancy that
+    several of its rows restate counted once. ``counts`` is
+    :func:`flexwing.registry.claims.chapter_counts` ({"by_kind": {kind: {verdict: n}},
+    "claims": n, "restatements": k})."""
+    by = counts["by_kind"]
+    parts = []
+    for kind, words in GROUP_WORDS.items():
+        if not by.get(kind):
+            continue
+        tot = pd.Series({v: by[kind].get(v, 0) for v in COUNTED})
+        parts.append(f"{words} ({int(tot.sum())}): {_said(tot)}")
+    n, k = counts["claims"], counts.get("restatements", 0)
+    folded = (f" ({k} {'row' if k == 1 else 'rows'} restating a root discrepancy counted "
+              f"with {'its' if k == 1 else 'their'} root)" if k else "")
+    return (f"Of the {n} {'claim' if n == 1 else 'claims'} this chapter tests{folded}, by "
+            f"kind: " + "; ".join(parts) + ".")
+
+
+def box_markdown(score: pd.DataFrame, chapter: str, counts: dict | None = None,
+                 folds: dict | None = None, evidence: str = "",
                  load_moved: list | None = None) -> str:
     """The body of a chapter's finding box (MyST): the paper's claim, what flexwing finds
     (its findings, each linked to its figure or table), the verdict counts of the chapter's
-    claims (``counts``: verdict -> number) and how sure. ``evidence`` is appended (links)."""
+    claims by kind (``counts``: :func:`flexwing.registry.claims.chapter_counts`, see
+    :func:`tally_sentence`) and how sure. ``evidence`` is appended (links)."""
     if chapter not in CHAPTERS:
         raise KeyError(f"no finding box for chapter {chapter!r}; chapters with one: "
                        f"{', '.join(CHAPTERS)}")
     spec, rows = CHAPTERS[chapter], Rows(score)
     found = [f"- {f.text} → {_link(f, where=False)}"
-             for f in chapter_findings(score, chapter, fold_below, load_moved)]
-    tally = ""
-    if counts:
-        n = sum(counts.values())
-        tally = (f"Of the {n} claims this chapter tests, {counts.get('reproduced', 0)} "
-                 f"{'is' if counts.get('reproduced', 0) == 1 else 'are'} reproduced, "
-                 f"{counts.get('differs', 0)} differ"
-                 + (f", {counts['needs data']} need data" if counts.get("needs data") else "")
-                 + ".")
+             for f in chapter_findings(score, chapter, folds, load_moved)]
+    tally = tally_sentence(counts) if counts else ""
     lines = [f"**The paper claims.** {spec.claims(rows)}",
              "**flexwing finds.** " + (tally or "") + ("\n\n" + "\n".join(found) if found
                                                        else "")]

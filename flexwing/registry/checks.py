@@ -33,6 +33,7 @@ import pandas as pd
 from scipy.optimize import brentq
 
 from flexwing import studies
+from flexwing.base import validate
 from flexwing.base.cache import persistent
 from flexwing.flight import integration, metrics, release, simulate
 from flexwing.models import stiffness
@@ -246,9 +247,14 @@ def cauchy_contrast() -> float:
 
 # ------------------------------------------------------------------ chordwise statements
 def chordwise_I_range_sensitivity() -> dict:
-    """I(thick edges)/I(thick middle) against the smallest W_r/W tested (the text gives none)."""
-    out = {f"smallest W_r/W = {r:g}": studies.paper.chordwise_I_range(r)
-           for r in (0.05, 0.1, 0.2, 0.4)}
+    """I(thick edges)/I(thick middle) against the smallest W_r/W tested (the text gives none):
+    flexwing's smallest tabulated ratio inside the built range, then the grid's designs below
+    it (not built, sensitivity only) and the limit of a vanishing strip."""
+    table = min(r for r in designs.TABLE1_CHORDWISE_RATIOS if criteria.built(r))
+    out = {f"smallest W_r/W = {table:g} (flexwing's Table 1 inside the built range)":
+           studies.paper.chordwise_I_range(table)}
+    out.update({f"smallest W_r/W = {r:g} (grid, not built)": studies.paper.chordwise_I_range(r)
+                for r in (0.2, 0.1, 0.05)})
     out["limit W_r/W -> 0"] = studies.paper.chordwise_I_range(1e-6)
     return out
 
@@ -431,6 +437,8 @@ def window_periods_sensitivity() -> dict:
     out = {}
     L_named = quoted.value("s_stiff.L_long") * 1e-3
     out["L_f/2 = 57.5 mm, cantilever frequency"] = T * stiffness.beam_frequency(L_named)
+    out["L_f/2 = 57.5 mm, with air added mass"] = T * stiffness.hinge_frequency(
+        L_named, added_mass=True)
     for r in SPANWISE_TESTED:
         L_hat = designs.flexible_tips(r).L_hat
         out[f"Table 1 tips L_r/L = {r:g} (L_f/2 = {L_hat * 1e3:.1f} mm)"] = (
@@ -476,10 +484,22 @@ def tumbling_fraction(model: str = "paper") -> float:
     return float(((df["status"] == "ok") & (turned >= MIN_HALF_TURNS)).mean())
 
 
-def measured_ranges_fraction(quantity: str | None = None) -> float:
+def coupled_row(family: str, ratio: float) -> dict:
+    """The coupled sweep's row of one design of the grid (the coupled model's
+    ``studies.paper.spanwise_row``): range from H, terminal beta, V, Omega of the long fall."""
+    df = studies.coupled.sweep(family)
+    i = int((df["ratio"] - ratio).abs().idxmin())
+    if abs(df["ratio"].iloc[i] - ratio) > 1e-9:
+        raise ValueError(f"ratio = {ratio!r} is not on the spanwise grid "
+                         f"{studies.coupled.GRID}")
+    return df.iloc[i].to_dict()
+
+
+def measured_ranges_fraction(quantity: str | None = None, model: str = "paper") -> float:
     """Fraction of the tumbling Table 1 designs whose beta, V and Omega (or only
-    ``quantity``) lie inside the ranges the paper measured over its wings."""
-    df = _table1_rows()
+    ``quantity``) lie inside the ranges the paper measured over its wings, under ``model``
+    for the spanwise designs (``CHECK_MODELS``; the chordwise ones fly the rigid model)."""
+    df = _table1_rows(model)
     df = df[df["status"] == "ok"]
     keys = {"beta": "flight.beta", "V": "flight.V", "Omega": "flight.Omega"}
     inside = np.ones(len(df), bool)
@@ -490,8 +510,8 @@ def measured_ranges_fraction(quantity: str | None = None) -> float:
     return float(inside.mean()) if len(df) else math.nan
 
 
-def measured_ranges_sensitivity() -> dict:
-    return {f"{q} alone": measured_ranges_fraction(q) for q in ("beta", "V", "Omega")}
+def measured_ranges_sensitivity(model: str = "paper") -> dict:
+    return {f"{q} alone": measured_ranges_fraction(q, model) for q in ("beta", "V", "Omega")}
 
 
 def flapping_amplitude_min(model: str = "paper") -> float:
@@ -524,9 +544,32 @@ def widest_beta_excess(model: str = "paper") -> float:
 
 def max_simulated_buckling(model: str = "paper") -> float:
     """(F_c/F_e)^(1/4) with each flying spanwise design's own peak simulated tumbling rate,
-    maximised over the grid, under ``model`` (``studies.paper.max_buckling_over``)."""
-    return studies.paper.max_buckling_over({fam: spanwise_sweep(fam, model)
-                                            for fam in designs.SPANWISE})
+    maximised over the designs of the built range (``criteria.built``; the whole grid inside
+    ``criteria.whole_grid``), under ``model`` (``studies.paper.max_buckling_over``)."""
+    sweeps = {}
+    for fam in designs.SPANWISE:
+        df = spanwise_sweep(fam, model)
+        sweeps[fam] = df[criteria.built(df["ratio"])]
+    return studies.paper.max_buckling_over(sweeps)
+
+
+def best_tip_gain(model: str = "paper") -> float:
+    """The largest range gain (%) of a tip-flexible design of the built range (L_r/L < 1)
+    over the control, under ``model``: the paper's "showing up to 15% improvement" read as
+    the largest gain measured (``flight.improvement``)."""
+    return 100 * (best_range_ratio(("flexible_tips",), model) - 1)
+
+
+def optimum_ratio(family: str = "flexible_tips", model: str = "paper") -> float:
+    """L_r/L of the longest flight of ``family`` over the built range, the rigid control
+    (L_r/L = 1) included. Designs whose range is within ``criteria.SAME_RANGE`` of the
+    longest are the same flight at the paper's precision; of those, the stiffest is the
+    optimum (a flexible wing that flies no farther than a stiffer one at that precision shows
+    no gain from its flexibility)."""
+    r, g = range_ratios(family, model)
+    r, g = np.append(r, 1.0), np.append(g, 1.0)
+    tied = g >= g.max() - criteria.SAME_RANGE  # ranges are in units of the control's
+    return float(r[tied].max())
 
 
 def best_range_ratio(families=designs.SPANWISE, model: str = "paper") -> float:
@@ -699,11 +742,13 @@ def horizontal_deceleration_spread() -> dict:
 
 
 def on_whole_grid(expr: str) -> dict:
-    """{"whole grid (down to 0.05)": value} of a registry expression evaluated with every design
-    of flexwing's grid, the built range's sensitivity (criteria.whole_grid). ``expr`` calls
-    this module's functions, as ``checks.name(...)``."""
+    """{"whole grid (below the built range too)": value} of a registry expression evaluated
+    with every design of flexwing's grid (L_r/L down to 0.025, W_r/W down to 0.05), the built
+    range's sensitivity (criteria.whole_grid). ``expr`` calls this module's functions, as
+    ``checks.name(...)``."""
     with criteria.whole_grid():
-        return {"whole grid (down to 0.05)": float(eval(expr, {"checks": sys.modules[__name__]}))}  # noqa: S307
+        value = float(eval(expr, {"checks": sys.modules[__name__]}))  # noqa: S307
+    return {"whole grid (below the built range too)": value}
 
 
 # ------------------------------------------------------------ numbers of the paper's studies
@@ -816,9 +861,12 @@ BAND_HOLDS = 0.975
 
 
 @functools.cache
-def band_trends() -> pd.DataFrame:
+def band_trends(model: str = "rigid") -> pd.DataFrame:
     """Each of ``BAND_TRENDS`` under the paper's coefficients (on the band grid; the registry
-    row gives the verdict on the full grid) and under the calibrated posterior: the weighted
+    row gives the verdict on the full grid) and under the calibrated posterior (``model``
+    "rigid": the paper's model and the calibration chapter's; "refit": the chordwise trends
+    under the refitted added-mass model, :func:`flexwing.studies.added_mass.refit_flights`,
+    against the same paper-coefficient verdicts): the weighted
     share of the flown draws whose own measure gives the paper-coefficient verdict, and the
     measure's weighted 2.5 / 50 / 97.5 % quantiles over the draws (a draw with no flying
     design of the family has no measure and counts with the share that does not; a sign
@@ -827,9 +875,12 @@ def band_trends() -> pd.DataFrame:
     "uncertain at 95 %"."""
     from flexwing.studies import bands, calibration
 
+    validate.choice("model", model, ("rigid", "refit"))
     rows = []
     for text, row_id, kind, measure, test in BAND_TRENDS:
-        fl = bands.flights(kind)
+        if model == "refit" and kind != "chordwise":
+            continue
+        fl = bands.flights(kind) if model == "rigid" else studies.added_mass.refit_flights()
         paper_value = measure(_paper_band_table(kind))
         paper_ok = bool(test(paper_value))
         vals, ws = [], []
