@@ -145,6 +145,9 @@ def test_the_pdf_text_is_read_in_reading_order():
     text = reading_order(words[::-1])
     assert text == "where I/(ρLW 4 ) differs,\nmodel-\nparameter table"
     assert lost_text([") differs, model-parameter table"], [text]) == []
+    # a signature printed apart from its parenthesis, its name whole in a code block before
+    assert lost_text(["register(rhs, rows=None, jacobian=None)"],
+                     ["def register(rhs): ...\nregister ( rhs, rows=None, jacobian=None )"]) == []
 
 
 @pytest.mark.parametrize("text", ["Spanwise flexibility", "ﬂight", "Fig. 3(d)"])

@@ -152,7 +152,7 @@ TEXT_JS = r"""() => {
   const runs = [];
   const skip = (el) => el.closest('mjx-container, .math, script, style, .headerlink, ' +
                                   '[aria-hidden="true"], .dtsp-panesContainer, .dt-search, ' +
-                                  '.sd-badge') ||
+                                  '.sd-badge, details:not([open]) > :not(summary)') ||
                        el.getClientRects().length === 0 ||
                        getComputedStyle(el).visibility === 'hidden';
   const blocks = col.querySelectorAll('p, li, figcaption, caption, h1, h2, h3, td, th, dt, dd, ' +
@@ -232,16 +232,19 @@ def lost_text(runs: list[str], pages: list[str]) -> list[tuple[str, int, str]]:
     where: dict[str, list[int]] = {}
     for j, t in enumerate(toks):
         where.setdefault(t, []).append(j)
+    # the first word may be printed broken over lines ("register(rhs," as "register ( rhs,"),
+    # and printed whole elsewhere (a code block), so both are places to start from
+    broken: dict[str, list[int]] = {}
+    for k in range(2, MAX_PIECES + 1):
+        for j in range(len(toks) - k + 1):
+            broken.setdefault("".join(toks[j:j + k]), []).append(j)
     lost = []
     for run in runs:
         words = _words(run)
         if len("".join(words)) < MIN_RUN:
             continue
         slack = 2 * len(words) + 40
-        starts = where.get(words[0], [])
-        if len(words[0]) > 1 and not starts:  # the first word may be broken over lines
-            starts = [j for j in range(len(toks) - 1)
-                      if words[0].startswith(toks[j] + toks[j + 1])]
+        starts = where.get(words[0], []) + broken.get(words[0], [])
         best = max((_match_from(words, toks, j, slack) for j in starts), default=0)
         if best < len(words):
             lost.append((" ".join(run.split())[:90], page_of[starts[0]] if starts else 0,
@@ -522,6 +525,10 @@ def main(build=ROOT / "book" / "_build" / "html",
             page.add_style_tag(content=PRINT_CSS)
             # the printed column: A4 less the margins, at 96 px per inch
             page.set_viewport_size({"width": round((210 - 32) / 25.4 * 96), "height": 1000})
+            # a dropdown (the references' BibTeX of each derivation) has no click on paper:
+            # printed open
+            page.evaluate("document.querySelectorAll('details.sd-dropdown')"
+                          ".forEach(d => { d.open = true; })")
             page.wait_for_timeout(300)
             page.evaluate(FIT_JS)
             for msg in page.evaluate(OVERFLOW_JS):
