@@ -74,6 +74,9 @@ table td, table th { white-space: normal !important; overflow-wrap: break-word !
   padding: 2px 4px !important; }
 table a[href*="#equation-"], table .math, table mjx-container { white-space: nowrap !important; }
 .pst-scrollable-table-container, .table-wrapper { overflow: visible !important; }
+/* the scorecard: DataTables' layout rows are flex boxes, which print as one unbreakable
+   block (the table then started on a fresh page); as blocks they break between rows */
+.dt-container .dt-layout-row, .dt-container .dt-layout-cell { display: block !important; }
 /* the scorecard: the claim's words get the room (its id, chapter and kind are short) */
 table.flexwing-tool th:nth-child(2) { width: 36% !important; }
 img { max-width: 100% !important; height: auto !important; page-break-inside: avoid; }
@@ -115,6 +118,11 @@ FIT_JS = """() => {
       n++;
     }
   }
+  // the theme's print style keeps every table on one page (break-inside: avoid); a table
+  // taller than a page then starts on a new one, leaving the page before it nearly empty
+  // (the scorecard's page 140 held only "242 rows"): a long table breaks between its rows
+  for (const t of col.querySelectorAll('table'))
+    if (t.getBoundingClientRect().height > 900) t.style.breakInside = 'auto';
   return n;
 }"""
 
