@@ -85,6 +85,21 @@ def test_theme_controls_get_names_and_code_names_break_points():
     assert '<span class="pre">a.b</span>' in out  # a short name stays whole
 
 
+def test_every_figure_links_to_its_full_size_file():
+    from a11y import enlarge_links
+
+    body = ('<figure><img alt="Range" src="_images/a.png" /><figcaption>c</figcaption></figure>'
+            '<a class="reference internal image-reference" href="_images/b.png"><img alt="b" '
+            'src="_images/b.png" style="width: 50%" /></a><img alt="frame" src="data:image/png;x">')
+    out = enlarge_links(body)
+    assert ('<a class="flexwing-enlarge" href="_images/a.png" title="Enlarge: the full-size '
+            'image"><img alt="Range" src="_images/a.png" /></a>') in out
+    # an image that links already keeps its one link, which gets the cue
+    assert out.count("<a ") == 2 and 'class="flexwing-enlarge reference internal' in out
+    assert '<img alt="frame" src="data:image/png;x">' in out  # an animation's frame: no link
+    assert enlarge_links(out) == out  # idempotent
+
+
 def test_the_pdf_check_finds_text_cut_at_a_margin():
     from make_pdf import lost_text
 

@@ -23,6 +23,14 @@ then every page again in a phone's window, 390 x 844 (:data:`PHONE`):
   its box unless the box scrolls; no figure caption is wider than the window; no table cell
   breaks a word across lines (a cell with more lines than words);
 * screenshots of the front page, the scorecard and the spanwise chapter at 390 px;
+* every figure (an image of the page's body, ``_images/...``) is a link to its own full-size
+  file (book/_ext/a11y.py), with the visible cue "Enlarge", on every page; on the pages
+  screenshot at 390 px the figure the phone shrinks most is tapped, and the tap must open that
+  file alone (an image document, which a phone's browser lets one pinch-zoom to the figure's
+  full pixel size, where its text has the size it was drawn at) and no smaller than the page
+  showed it (screenshot ``phone-enlarged-PAGE.png``);
+* the root discrepancies' table (scorecard) is a stack of cards at 390 px: every row a block no
+  wider than the window, every value headed by its column's name;
 
 then the search page must find "Cauchy", the scorecard must filter, sort and scroll to a
 claim's permalink, and no exported notebook (book/_notebooks) keeps a raw MyST role or directive
@@ -199,6 +207,50 @@ PHONE_JS = r"""(width) => {
   return out;
 }"""
 
+#: every figure of the page links to its full-size file (book/_ext/a11y.py)
+ENLARGE_JS = r"""() => {
+  const out = [];
+  const article = document.querySelector('article.bd-article') || document.body;
+  for (const img of article.querySelectorAll('img')) {
+    const src = img.getAttribute('src') || '';
+    if (!/(^|\/)_images\//.test(src)) continue;
+    const a = img.closest('a');
+    if (!a || !a.classList.contains('flexwing-enlarge'))
+      out.push(`figure ${src.split('/').pop()} has no enlarge link`);
+    else if (a.href !== img.src)
+      out.push(`figure ${src.split('/').pop()} links to ${a.href}, not to its own file`);
+    else if (!/Enlarge/.test(getComputedStyle(a, '::after').content))
+      out.push(`figure ${src.split('/').pop()}: its link shows no "Enlarge" cue`);
+  }
+  return out;
+}"""
+
+#: the root discrepancies' table as cards on a phone (flexwing.css, flexwing.js)
+CARDS_JS = r"""(width) => {
+  const out = [];
+  const tables = document.querySelectorAll('table.flexwing-cards');
+  if (!tables.length) return ['no table of class flexwing-cards (the root discrepancies)'];
+  for (const t of tables) {
+    const heads = Array.from(t.querySelectorAll('thead th')).map(h => h.innerText.trim());
+    const rows = t.querySelectorAll('tbody tr');
+    let tallest = 0;
+    for (const tr of rows) {
+      const r = tr.getBoundingClientRect();
+      tallest = Math.max(tallest, r.height);
+      if (getComputedStyle(tr).display !== 'block')
+        { out.push(`#${t.id}: rows are not cards (display ${getComputedStyle(tr).display})`); break; }
+      if (r.right > width + 1) { out.push(`#${t.id}: a card is ${Math.round(r.right)} px wide`); break; }
+      const cells = Array.from(tr.children);
+      const unlabelled = cells.slice(1).filter((td, i) => td.dataset.label !== heads[i + 1]);
+      if (unlabelled.length)
+        { out.push(`#${t.id}: ${unlabelled.length} values without their column's name`); break; }
+    }
+    window.__flexwingCards = (window.__flexwingCards || []).concat(
+      [`#${t.id}: ${rows.length} cards, tallest ${Math.round(tallest)} px`]);
+  }
+  return out;
+}"""
+
 SCORECARD_JS = r"""async () => {
   const out = [];
   const box = document.querySelector('.dt-container');
@@ -269,6 +321,42 @@ def open_page(context, url: str):
     except Exception:  # noqa: BLE001 - load has fired; the checks below still run
         pass
     return page, errors
+
+
+def check_enlarge(page, shot: Path) -> list[str]:
+    """Tap the figure the phone's window shrinks most (the largest ratio of pixel width to
+    shown width): the tap must open the figure's own file alone, an image document that the
+    phone's browser shows whole and lets one pinch-zoom to its full pixels, and not narrower
+    than the page showed it; a screenshot of the enlarged view goes to ``shot``."""
+    links = page.query_selector_all("article a.flexwing-enlarge")
+    if not links:
+        return []
+    ratio = [a.evaluate("a => { const i = a.querySelector('img'); "
+                        "return i.naturalWidth / Math.max(1, i.getBoundingClientRect().width); }")
+             for a in links]
+    link = links[ratio.index(max(ratio))]
+    img = link.query_selector("img")
+    shown = img.bounding_box()["width"]
+    natural = img.evaluate("i => i.naturalWidth")
+    href = link.evaluate("a => a.href")
+    link.scroll_into_view_if_needed()
+    with page.expect_navigation(timeout=30000):
+        img.tap()
+    out = []
+    if page.url != href:
+        return [f"tapping figure {href.split('/')[-1]} opened {page.url}"]
+    kind = page.evaluate("document.contentType")
+    width = page.evaluate("document.images.length === 1 ? document.images[0].naturalWidth : 0")
+    if not kind.startswith("image/") or width != natural:
+        out.append(f"the enlarged figure {href.split('/')[-1]} is {kind}, {width} px wide "
+                   f"(its file: {natural} px)")
+    if natural < shown:
+        out.append(f"figure {href.split('/')[-1]}: the enlarged view ({natural} px) is smaller "
+                   f"than the page shows it ({round(shown)} px)")
+    page.screenshot(path=str(shot), full_page=False)
+    print(f"  enlarged {href.split('/')[-1]}: {natural} px, shown on the page at "
+          f"{round(shown)} px ({natural / shown:.1f}x)")
+    return out
 
 
 def check_notebooks(root: Path) -> list[str]:
@@ -362,6 +450,8 @@ def main(build=Path("book/_build/html"), shots=Path("book/_build/screenshots")) 
                 failures.append(f"{name}: JavaScript errors: {errors}")
             for msg in page.evaluate(LAYOUT_JS, MIN_FIGURE_SCALE):
                 failures.append(f"{name}: {msg}")
+            for msg in page.evaluate(ENLARGE_JS):
+                failures.append(f"{name}: {msg}")
             text = page.evaluate("document.querySelector('article')?.innerText || ''")
             for m in re.finditer(r"\bEqs?\.\s*\(?Eqs?\.", text):
                 failures.append(f"{name}: doubled equation reference "
@@ -417,10 +507,20 @@ def main(build=Path("book/_build/html"), shots=Path("book/_build/screenshots")) 
             page.wait_for_timeout(300)
             for msg in page.evaluate(PHONE_JS, PHONE["width"]):
                 soft.append(f"{name} at {PHONE['width']} px: {msg}")
+            if name == "scorecard.html":
+                for msg in page.evaluate(CARDS_JS, PHONE["width"]):
+                    soft.append(f"{name} at {PHONE['width']} px: {msg}")
+                print("  " + "; ".join(page.evaluate("window.__flexwingCards || []")))
+                cards = page.query_selector("table.flexwing-cards")
+                if cards:
+                    cards.scroll_into_view_if_needed()
+                    page.screenshot(path=str(shots / "phone-roots.png"), full_page=False)
             for page_name, shot in PHONE_SHOTS:
                 if page_name == name:
                     page.evaluate("window.scrollTo(0, 0)")
                     page.screenshot(path=str(shots / f"{shot}.png"), full_page=False)
+                    soft.extend(f"{name} at {PHONE['width']} px: {msg}"
+                                for msg in check_enlarge(page, shots / f"phone-enlarged-{shot[6:]}.png"))
             page.close()
         phone.close()
         page = browser.new_page()
@@ -441,7 +541,8 @@ def main(build=Path("book/_build/html"), shots=Path("book/_build/screenshots")) 
               f"{sorted(blocked)[:5]}")
     failures += check_notebooks(build.resolve().parent.parent.parent)
     print(f"screenshots in {shots}: "
-          f"{', '.join(s[2] + '.png' for s in SHOTS)}, {', '.join(s[1] + '.png' for s in PHONE_SHOTS)}")
+          f"{', '.join(s[2] + '.png' for s in SHOTS)}, {', '.join(s[1] + '.png' for s in PHONE_SHOTS)}, "
+          f"phone-roots.png, {', '.join('phone-enlarged-' + s[1][6:] + '.png' for s in PHONE_SHOTS)}")
     if soft is not failures:
         for f in soft:
             print("WARN", f, file=sys.stderr)

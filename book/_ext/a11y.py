@@ -89,6 +89,33 @@ def break_code_names(body: str) -> str:
     return _PRE.sub(wbr, body)
 
 
+#: an image of the page's body that Sphinx copied into _images (a figure, a cell's output)
+_IMG = re.compile(r'<img\b[^>]*\bsrc="((?:\.\./)*_images/[^"]+)"[^>]*>')
+_OPEN_LINK = re.compile(r'<a\b[^>]*>\s*$')
+
+
+def enlarge_links(body: str) -> str:
+    """Every body image that is not already a link wrapped in a link to its own full-size
+    file (``<a class="flexwing-enlarge" href=...>``)."""
+    out, last = [], 0
+    for m in _IMG.finditer(body):
+        before = body[max(last, m.start() - 300):m.start()]
+        link = _OPEN_LINK.search(before)
+        if link:  # an image with a link of its own (Sphinx's image-reference): that link enlarges
+            tag = link.group(0)
+            if "flexwing-enlarge" not in tag and 'class="' in tag:
+                start = m.start() - len(before) + link.start()
+                out.append(body[last:start] + tag.replace('class="', 'class="flexwing-enlarge ', 1))
+                last = start + len(tag)
+            continue
+        out.append(body[last:m.start()])
+        out.append(f'<a class="flexwing-enlarge" href="{m.group(1)}" '
+                   f'title="Enlarge: the full-size image">{m.group(0)}</a>')
+        last = m.end()
+    out.append(body[last:])
+    return "".join(out)
+
+
 def name_nav_toggles(nav):
     """The sidebar's navigation (the theme's BeautifulSoup tree, or its HTML) with every
     nameless expand button (``<summary>`` holding only the chevron) named after the entry it
@@ -111,7 +138,9 @@ def _page_context(app, pagename, templatename, context, doctree):
     if body and _HIDE_CELL_SUMMARY in body:
         body = context["body"] = body.replace(_HIDE_CELL_SUMMARY, "<summary>")
     if body and '<span class="pre">' in body:
-        context["body"] = break_code_names(body)
+        body = context["body"] = break_code_names(body)
+    if body and "_images/" in body:
+        context["body"] = enlarge_links(body)
     toctree = context.get("generate_toctree_html")
     if callable(toctree) and not getattr(toctree, "_flexwing_named", False):
         def generate_toctree_html(*args, **kwargs):
