@@ -166,3 +166,43 @@ def test_the_api_pages_are_current_and_in_the_table_of_contents(tmp_path):
     for name in api_modules.modules():
         assert f".. automodule:: flexwing.{name}\n" in text, name
 
+
+
+def _api_docs(path: Path):
+    """(line, text) of every docstring and ``#:`` comment of a module's source, as the API
+    page shows them."""
+    import ast
+
+    src = path.read_text(encoding="utf-8")
+    for node in ast.walk(ast.parse(src)):
+        if isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant) \
+                and isinstance(node.value.value, str):
+            import inspect
+
+            yield node.lineno, inspect.cleandoc(node.value.value)
+    for i, line in enumerate(src.splitlines(), 1):
+        m = re.search(r"#:\s?(.*)$", line)
+        if m:
+            yield i, m.group(1)
+
+
+def test_docstring_math_is_typeset_in_the_api_a_reader_meets_most():
+    from docstrings import TYPESET_LAYERS, ascii_math
+
+    # the detector sees a formula left in plain text, and not a typeset or quoted one
+    assert ascii_math("so  V_g = sqrt(2 rho_s g h / rho)  (Experimental Design)")
+    assert ascii_math("the pressure rho V^2/2 acts") and ascii_math("with a ~ g, and dv/dt")
+    assert ascii_math("#: rotational lift F_R = kR thetadot v_perp")
+    assert not ascii_math(r"so :math:`V_g = \sqrt{2 \rho_s g h / \rho}` (``rho_s`` in code)")
+    assert not ascii_math('family: "flexible_tips" or "base", the paper\'s "43 ± 1 deg"')
+    assert not ascii_math("State::\n\n    y = [x, z, theta]\n\nback in prose.")
+    assert ascii_math("State::\n\n    y = [x, z, theta]\n\nback in prose, theta.")
+    left = []
+    for layer in TYPESET_LAYERS:
+        for path in sorted((ROOT / "flexwing" / layer).glob("*.py")):
+            if path.name.startswith("_") and path.name != "__init__.py":
+                continue  # private (generated) modules have no API entry
+            for line, doc in _api_docs(path):
+                left += [f"{path.relative_to(ROOT)}:{line}: {hit}" for hit in ascii_math(doc)]
+    assert not left, ("formulas left in plain text (write them as :math:`...`):\n"
+                      + "\n".join(left[:30]))

@@ -4,25 +4,26 @@ This is the derivation behind :mod:`flexwing.models.added_mass` (flexwing's exte
 paper). Nothing here types a result in: each step starts from a physical statement.
 
 1. **Fluid kinetic energy of a plate** (potential flow, per unit span, strip theory). A plate of
-   chord W = 2a on -a < xi < a moving normal to itself at speed w, or turning about its
-   mid-chord at rate thetadot, carries on its two faces the classical thin-plate potentials::
+   chord W = 2a on :math:`-a < \xi <` a moving normal to itself at speed w, or turning about its
+   mid-chord at rate :math:`\dot\theta`, carries on its two faces the classical thin-plate
+   potentials::
 
        translation:  phi_+- = +- w sqrt(a^2 - xi^2)
        rotation:     phi_+- = +- (thetadot / 2) xi sqrt(a^2 - xi^2)
 
-   (they satisfy the normal-velocity condition w, thetadot xi on the plate and decay at
+   (they satisfy the normal-velocity condition w, :math:`\dot\theta \xi` on the plate and decay at
    infinity). The fluid's kinetic energy ``T_f = (rho/2) * integral of (phi_+ - phi_-) v_n``
    over the plate gives, per unit span, the normal added mass ``m_n = rho pi a^2`` and the
    rotary added inertia ``I_a = rho pi a^4 / 8`` (:func:`derive_added_masses`). Edgewise
    motion of a zero-thickness plate moves no fluid; for a plate of thickness h flexwing uses the
    ellipse of semi-axes (a, h/2): ``m_t = rho pi (h/2)^2`` and
    ``I_a = rho pi (a^2 - b^2)^2 / 8`` (negligible corrections here: b/a < 0.01).
-2. **Lagrangian in the lab frame.** With q = (x, z, theta) and the body-frame velocity
-   components u = v . x_hat (along the chord) and w = v . z_hat (normal)::
+2. **Lagrangian in the lab frame.** With :math:`q = (x, z, \theta)` and the body-frame velocity
+   components :math:`u = v \cdot \hat x` (along the chord) and :math:`w = v \cdot \hat z` (normal)::
 
        T = (m + m_t) u^2 / 2 + (m + m_n) w^2 / 2 + (I + I_a) thetadot^2 / 2,   V = m g z
 
-   The Euler-Lagrange equations with the generalised aerodynamic forces (F_x, F_z, M) are
+   The Euler-Lagrange equations with the generalised aerodynamic forces :math:`(F_x, F_z, M)` are
    solved for the accelerations (:func:`derive_equations`); rewritten in the body frame they are
    Kirchhoff's equations::
 
@@ -31,10 +32,11 @@ paper). Nothing here types a result in: each step starts from a physical stateme
        (I + I_a) thetaddot = (m_t - m_n) u w + M
 
    The last term is the Munk moment: it turns the plate broadside to its motion. With
-   m_t = m_n = I_a = 0 the equations are the paper's balance laws.
+   :math:`m_t = m_n = I_a = 0` the equations are the paper's balance laws.
 
-Sign conventions are those of :mod:`flexwing.models.aero`: z up, theta the pitch of the chord from
-e_x (counter-clockwise), x_hat = (cos theta, sin theta), z_hat = (-sin theta, cos theta).
+Sign conventions are those of :mod:`flexwing.models.aero`: z up, :math:`\theta` the pitch of the
+chord from :math:`e_x` (counter-clockwise), :math:`\hat x = (\cos \theta, \sin \theta)`,
+:math:`\hat z = (-\sin \theta, \cos \theta)`.
 """
 
 from __future__ import annotations
@@ -57,7 +59,8 @@ x_f, z_f, th_f = (sp.Function(n)(t) for n in ("x", "z", "theta"))
 
 @functools.cache
 def derive_added_masses() -> dict:
-    """m_n and I_a per unit span from the fluid kinetic energy of the thin-plate potentials."""
+    r""":math:`m_n` and :math:`I_a` per unit span from the fluid kinetic energy of the thin-plate
+    potentials."""
     w_n = sp.Symbol("w", positive=True)
     om = sp.Symbol("thetadot", positive=True)
     phi = sp.Symbol("varphi", real=True)
@@ -97,11 +100,11 @@ def body_velocity():
 @functools.cache
 @persistent  # about a second of sympy, read by the chapter, the registry and the tests
 def derive_equations() -> dict:
-    """Euler-Lagrange equations of plate + fluid, solved for the accelerations.
+    r"""Euler-Lagrange equations of plate + fluid, solved for the accelerations.
 
     Returns the Lagrangian, the body-frame components (``a_u``, ``a_w``) of the acceleration of
     the centre of mass, the lab-frame accelerations (``xdd``, ``zdd``), ``thdd``, all functions
-    of (u, w, thetadot, theta, F_u, F_w, M), and Kirchhoff's body-frame form."""
+    of :math:`(u, w, \dot\theta, \theta, F_u, F_w, M)`, and Kirchhoff's body-frame form."""
     uu, ww = body_velocity()
     thd = sp.diff(th_f, t)
     T = ((m + m_t) * uu**2 + (m + m_n) * ww**2 + (I + I_a) * thd**2) / 2
@@ -146,9 +149,9 @@ def derive_equations() -> dict:
 
 @functools.cache
 def lab_accelerations():
-    """A numerical function (u, w, thetadot, theta, F_u, F_w, M, m, I, m_t, m_n, I_a, g)
-    -> (xdd, zdd, thdd) lambdified from :func:`derive_equations` (for the tests); F_u, F_w
-    are the aerodynamic force's body-frame components."""
+    r"""A numerical function :math:`(u, w, \dot\theta, \theta, F_u, F_w, M, m, I, m_t, m_n, I_a, g)`
+    -> (xdd, zdd, thdd) lambdified from :func:`derive_equations` (for the tests); :math:`F_u`,
+    :math:`F_w` are the aerodynamic force's body-frame components."""
     d = derive_equations()
     args = (u, w, omega, theta, F_u, F_w, M, m, I, m_t, m_n, I_a, g)
     return sp.lambdify(args, (d["xdd"], d["zdd"], d["thdd"]), "math")

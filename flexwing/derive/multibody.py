@@ -12,37 +12,43 @@ Bodies (back view; the motion is planar by the mirror symmetry about the wing's 
                    two half-wing panes hinged at y_0 = 0, each a composite pane: one sheet over
                    0 < s < L_f/2, the thick rigid end over L_f/2 < s < L/2
 
-A pane enters through its mass m_p = int dm, first moment S = int s dm, second moment
-I_x = int s^2 dm about its hinge and chordwise moment J_p = int xi^2 dm; as a rigid body it is
-exactly those four numbers (mass, mass centre s_c = S/m_p, central inertia) whatever its layout
-along s. :func:`pane_moments` integrates them over the real layout (``panes._pane_layout``).
+A pane enters through its mass :math:`m_p = \int dm`, first moment :math:`S = \int s dm`, second
+moment :math:`I_x = \int s^2 dm` about its hinge and chordwise moment :math:`J_p = \int \xi^2 dm`;
+as a rigid body it is exactly those four numbers (mass, mass centre :math:`s_c = S/m_p`, central
+inertia) whatever its layout along s. :func:`pane_moments` integrates them over the real layout
+(``panes._pane_layout``).
 
 Frames and coordinates (as :mod:`flexwing.derive.panes` and :mod:`flexwing.models.aero`). Lab N: x
 along
-N.x, z up along N.z. B is N rotated by -theta about N.y, so x_hat = B.x = (cos theta, sin theta)
-and z_hat = B.z = (-sin theta, cos theta) in (x, z); theta is counter-clockwise and B's angular
-velocity is -thetadot N.y. The right pane R is B rotated by +gamma about B.x (its points
-O + xi x_hat + (y_0 + s cos gamma) y_hat + s sin gamma z_hat), the left pane L by -gamma (the
-mirror image). Generalized coordinates q = (x, z, theta, gamma), x and z of the reference point
-O (the middle of the wing's root line); generalized speeds u = (v_x, v_z, thetadot, gammadot)
-with v the lab velocity of O.
+``N.x``, z up along ``N.z``. B is N rotated by :math:`-\theta` about ``N.y``, so :math:`\hat x` =
+``B.x`` = :math:`(\cos \theta, \sin \theta)` and :math:`\hat z` = ``B.z`` =
+:math:`(-\sin \theta, \cos \theta)` in (x, z); :math:`\theta` is counter-clockwise and B's angular
+velocity is :math:`-\dot\theta` ``N.y``. The right pane R is B rotated by :math:`+\gamma` about
+``B.x`` (its points :math:`O + \xi \hat x + (y_0 + s \cos \gamma) \hat y + s \sin \gamma \hat z`),
+the left pane L by :math:`-\gamma` (the mirror image). Generalized coordinates
+:math:`q = (x, z, \theta, \gamma)`, x and z of the reference point O (the middle of the wing's root
+line); generalized speeds :math:`u = (v_x, v_z, \dot\theta, \dot\gamma)` with v the lab velocity of
+O.
 
-Loads. Gravity -m g N.z on each body at its mass centre. The hinge spring and damper,
-(-K gamma - k_s gammadot), act on each pane about its hinge axis and back on B. Aerodynamic
-loads are symbols here, so that Kane's generalized forces come out linear in them with the
-partial velocities as coefficients (evaluated at the quadrature nodes by the generated code):
+Loads. Gravity -m g ``N.z`` on each body at its mass centre. The hinge spring and damper,
+:math:`(-K \gamma - k_s \dot\gamma)`, act on each pane about its hinge axis and back on B.
+Aerodynamic loads are symbols here, so that Kane's generalized forces come out linear in them with
+the partial velocities as coefficients (evaluated at the quadrature nodes by the generated code):
 
-* a blade-element force f_x x_hat + f_n n_hat per unit span at distance s on each pane
-  (n_hat = R.z on the right, L.z on the left: mirror images), and a lift-torque couple
-  tau_e (-y_hat) per unit span on the pane, counter-clockwise like theta (as today's model);
-* the middle pane's resultant F_mx x_hat + F_mz z_hat at O and its couple tau_m (-y_hat);
-* the rotational lift (F_Rx, F_Rz) in the lab at O and the dissipative couple tau_D (-y_hat)
-  on B.
+* a blade-element force :math:`f_x \hat x + f_n \hat n` per unit span at distance s on each pane
+  (:math:`\hat n` = ``R.z`` on the right, ``L.z`` on the left: mirror images), and a lift-torque
+  couple :math:`\tau_e (-\hat y)` per unit span on the pane, counter-clockwise like :math:`\theta`
+  (as today's model);
+* the middle pane's resultant :math:`F_{mx} \hat x + F_{mz} \hat z` at O and its couple
+  :math:`\tau_m (-\hat y)`;
+* the rotational lift :math:`(F_{Rx}, F_{Rz})` in the lab at O and the dissipative couple
+  :math:`\tau_D (-\hat y)` on B.
 
 Equations: M(q) u' = F(q, u) + sum over loads of (partial velocities . load), the rows of
-M u' = F being, in order, x, z, theta, gamma. ``derive()`` returns them; :func:`generate_source`
-prints them (common subexpressions eliminated) as plain Python that numba compiles
-(:mod:`flexwing.models.coupled`); the printed module is committed and a test regenerates it.
+M u' = F being, in order, x, z, :math:`\theta`, :math:`\gamma`. ``derive()`` returns them;
+:func:`generate_source` prints them (common subexpressions eliminated) as plain Python that numba
+compiles (:mod:`flexwing.models.coupled`); the printed module is committed and a test regenerates
+it.
 """
 
 from __future__ import annotations
@@ -79,11 +85,11 @@ STATE_SYMBOLS = (x_s, z_s, v_x, v_z, theta, thetadot, gamma, gammadot)
 
 @functools.cache
 def derive() -> dict:
-    """Kane's equations of the coupled wing (see the module docstring).
+    r"""Kane's equations of the coupled wing (see the module docstring).
 
     Returns a dict with the mass matrix ``M`` (4x4), the load-free forcing ``F`` (4x1, gravity,
     hinge spring and damper, Coriolis and centrifugal terms), the generalized-force coefficient
-    of every symbolic load (``Q[load]``, 4x1), the relative wind (u_x, u_n) of a right-pane
+    of every symbolic load (``Q[load]``, 4x1), the relative wind :math:`(u_x, u_n)` of a right-pane
     element, the kinetic and potential energies, the centre of mass (x, z) and the angular
     momentum about it (counter-clockwise), all in the plain state symbols.
     """
@@ -165,10 +171,10 @@ def derive() -> dict:
 
 # ---------------------------------------------------------------------- pane mass moments
 def pane_moments(family: str) -> dict:
-    """m_p, S, I_x, J_p of one moving pane of ``family``, integrated over its layout (in the
-    symbols of :mod:`flexwing.derive.panes`: sigma the areal density of one sheet, W, L, L_f,
-    lambda,
-    n), and the reference body's m_0, J_0 and hinge offset y_0."""
+    r""":math:`m_p`, S, :math:`I_x`, :math:`J_p` of one moving pane of ``family``, integrated over
+    its layout (in the symbols of :mod:`flexwing.derive.panes`: :math:`\sigma` the areal density of
+    one sheet, W, L, :math:`L_f`, :math:`\lambda`,
+    n), and the reference body's :math:`m_0`, :math:`J_0` and hinge offset :math:`y_0`."""
     lay = panes._pane_layout(family)
     W = panes.W
     mom = [sp.factor(sum(sig * W * sp.integrate(s**k, (s, a, b)) for a, b, sig in lay))
@@ -187,10 +193,11 @@ def pane_moments(family: str) -> dict:
 
 # --------------------------------------------------------------- the hinge row, reduced
 def hinge_row_prescribed() -> dict:
-    """The gamma row of M u' = F + Q, divided by the two panes, with the body's motion
-    prescribed: rearranged as I_x gammaddot = (everything else), with a = (a_x, a_z) the lab
-    acceleration of O and thetaddot given. Returns the right-hand side and the derived hinge
-    equation of :mod:`flexwing.derive.panes` in the same symbols (their difference is zero)."""
+    r"""The :math:`\gamma` row of M u' = F + Q, divided by the two panes, with the body's motion
+    prescribed: rearranged as :math:`I_x \ddot\gamma` = (everything else), with
+    :math:`a = (a_x, a_z)` the lab acceleration of O and :math:`\ddot\theta` given. Returns the
+    right-hand side and the derived hinge equation of :mod:`flexwing.derive.panes` in the same
+    symbols (their difference is zero)."""
     d = derive()
     a_x, a_z, thdd, gadd, M_aero = sp.symbols("a_x a_z thetaddot gammaddot M_aero", real=True)
     acc = sp.Matrix([a_x, a_z, thdd, gadd])
@@ -274,7 +281,7 @@ if __name__ == "__main__":
 
 # ------------------------------------------------------------------ equations for the book
 def _display(e):
-    """An expression in the book's symbols: m = m_0 + 2 m_p, I_0 = J_0 + 2 J_p."""
+    r"""An expression in the book's symbols: :math:`m = m_0 + 2 m_p`, :math:`I_0 = J_0 + 2 J_p`."""
     m, I_0 = sp.symbols("m I_0", positive=True)
     e = sp.sympify(e).subs({m_0: m - 2 * m_p, J_0: I_0 - 2 * J_p})
     return sp.simplify(sp.expand(e))

@@ -1,7 +1,7 @@
 r"""Pane kinematics, inertias and hinge moments of the articulated models, derived with sympy.
 
-Geometry (body frame of the middle pane: x_hat chord, y_hat span, z_hat normal; the wing
-tumbles about y_hat)::
+Geometry (body frame of the middle pane: :math:`\hat x` chord, :math:`\hat y` span, :math:`\hat z`
+normal; the wing tumbles about :math:`\hat y`)::
 
       flexible tips (hinges at y = +-L_r/2)           flexible middle (hinge at y = 0)
                         ___ gamma                                     ___ gamma
@@ -9,34 +9,43 @@ tumbles about y_hat)::
      |_______________|/ L_f/2                           |___________|/   L/2
      -L_r/2       +L_r/2                                 y = 0
 
-A point of the right moving pane at distance s from its hinge (at y = y_0) and chordwise
-position xi is
+A point of the right moving pane at distance s from its hinge (at :math:`y = y_0`) and chordwise
+position :math:`\xi` is
 
-    r = r_c + xi x_hat + (y_0 + s cos gamma) y_hat + s sin gamma z_hat,
+.. math::
 
-with x_hat = (cos theta, 0, sin theta), y_hat = (0, 1, 0), z_hat = (-sin theta, 0, cos theta)
-in the lab and theta counter-clockwise in the (x, z) plane (as in :mod:`flexwing.models.aero`); the
-left pane is the mirror image. The hinge equation is the balance of moments about the hinge
-axis (through r_c + y_0 y_hat, along x_hat) of the pane's weight and inertia (d'Alembert),
+    r = r_c + \xi \hat x + (y_0 + s \cos \gamma) \hat y + s \sin \gamma \, \hat z,
 
-    int [(r - r_P) x (g - r'')] . x_hat dm + M_aero - K gamma - k_s gamma' = 0   (over the pane)
+with :math:`\hat x = (\cos \theta, 0, \sin \theta)`, :math:`\hat y = (0, 1, 0)`,
+:math:`\hat z = (-\sin \theta, 0, \cos \theta)` in the lab and :math:`\theta` counter-clockwise in
+the (x, z) plane (as in :mod:`flexwing.models.aero`); the left pane is the mirror image. The hinge
+equation is the balance of moments about the hinge axis (through :math:`r_c + y_0 \hat y`, along
+:math:`\hat x`) of the pane's weight and inertia (d'Alembert),
+
+.. math::
+
+    \int [(r - r_P) \times (g - r'')] \cdot \hat x \, dm
+    + M_\text{aero} - K \gamma - k_s \gamma' = 0
+    \quad \text{(over the pane)}
 
 which :func:`derive_hinge_equation` integrates over the pane's mass layout (one sheet over the
-flexible part; for the flexible middle, h_r = h_f (1 + n/lambda) over the rigid outer part) and
-sorts into the paper's terms::
+flexible part; for the flexible middle, :math:`h_r = h_f (1 + n/\lambda)` over the rigid outer part)
+and sorts into the paper's terms::
 
     I_x gamma''  =  M_aero + M_inertia + M_centrif - K gamma - k_s gamma'
     M_inertia    = -S cos(gamma) (g cos(theta) + a . z_hat)        S = integral s dm
     M_centrif    =  I_x thetadot^2 sin(gamma) cos(gamma)           I_x = integral s^2 dm
 
 where a is the acceleration of the wing's centre. The aerodynamic moment is
-M_aero = integral s f_n ds, f_n the blade-element force density normal to the pane.
+:math:`M_{\text{aero}}` = integral :math:`s f_n ds`, :math:`f_n` the blade-element force density
+normal to the pane.
 
 The paper prints the same structure with three differences, registered as claims: its
-M_inertia uses v_r'.e_z (the lab vertical) where the derivation gives the body normal z_hat, and
-omits cos(gamma); its flexible-middle M_centrif has a mass factor lambda(5 lambda - 3) + 1 where
-the derivation (and its own I_x) gives 7 - 6 lambda + 2 lambda^2; and its relative wind omits
-the chordwise velocity -thetadot s sin(gamma) of a raised pane.
+M_inertia uses :math:`\dot v_r \cdot e_z` (the lab vertical) where the derivation gives the body
+normal :math:`\hat z`, and omits :math:`\cos(\gamma)`; its flexible-middle M_centrif has a mass
+factor :math:`\lambda(5 \lambda - 3) + 1` where the derivation (and its own :math:`I_x`) gives
+:math:`7 - 6 \lambda + 2 \lambda^2`; and its relative wind omits the chordwise velocity
+:math:`-\dot\theta s \sin(\gamma)` of a raised pane.
 """
 
 from __future__ import annotations
@@ -60,7 +69,8 @@ FAMILIES = ("flexible_tips", "flexible_base")
 
 
 def _pane_layout(family: str):
-    """[(s_start, s_end, areal density)] of one moving pane, s from its hinge."""
+    r"""[:math:`(s_\text{start}, s_\text{end},` areal density)] of one moving pane, s from its
+    hinge."""
     if family == "flexible_tips":
         return [(0, L_f / 2, sigma)]
     if family == "flexible_base":
@@ -94,7 +104,8 @@ def _to_state(expr, k):
 
 @functools.cache
 def section_velocity():
-    """(v . x_hat, v . n_hat) of a pane point, n_hat the pane's normal (derived)."""
+    r""":math:`(v \cdot \hat x, v \cdot \hat n)` of a pane point, :math:`\hat n` the pane's normal
+    (derived)."""
     k = kinematics()
     v = k["r"].diff(t)
     n_hat = -sp.sin(k["gamma"]) * k["yh"] + sp.cos(k["gamma"]) * k["zh"]
@@ -106,10 +117,10 @@ def section_velocity():
 @functools.cache
 @persistent  # a few seconds of sympy, read by six chapters, the registry and the tests
 def derive_hinge_equation(family: str) -> dict:
-    """The hinge equation's inertial terms for ``family``, integrated over the pane.
+    r"""The hinge equation's inertial terms for ``family``, integrated over the pane.
 
-    Returns I_x, S (first moment), M_inertia, M_centrif and the remainder (what is left of the
-    d'Alembert moment after those terms; zero when the sorting is complete).
+    Returns :math:`I_x`, S (first moment), M_inertia, M_centrif and the remainder (what is left of
+    the d'Alembert moment after those terms; zero when the sorting is complete).
     """
     k = kinematics()
     a = k["r"].diff(t, 2)
@@ -169,8 +180,8 @@ def printed_over_derived(family: str, term: str, state: dict | None = None) -> f
 
 
 def relative_wind_chordwise_term(state: dict | None = None) -> float:
-    """The chordwise velocity (m/s) of a raised pane point that the printed v_r omits, at
-    s = L_f/2 of a tip pane in ``REFERENCE_STATE`` (v = 0)."""
+    r"""The chordwise velocity (m/s) of a raised pane point that the printed :math:`v_r` omits, at
+    :math:`s = L_f/2` of a tip pane in ``REFERENCE_STATE`` (v = 0)."""
 
     st = dict(REFERENCE_STATE, **(state or {}))
     vx_b, _ = section_velocity()
@@ -181,7 +192,8 @@ def relative_wind_chordwise_term(state: dict | None = None) -> float:
 
 
 def printed_centrifugal_coefficient(wing) -> float:
-    """C with the printed M_centrif = C thetadot^2 sin(gamma), for a spanwise design (kg m^2)."""
+    r"""C with the printed :math:`M_{\text{centrif}} = C \dot\theta^2 \sin(\gamma)`, for a spanwise
+    design (kg m²)."""
 
     expr = PRINTED[wing.family]["M_centrif"] / (thd**2 * sp.sin(ga))
     vals = {sigma: wing.sigma_f, W: wing.W, L: wing.L, L_f: wing.L_f, lam: wing.ratio,
@@ -190,8 +202,8 @@ def printed_centrifugal_coefficient(wing) -> float:
 
 
 def aero_moment_ratio(family: str) -> float:
-    """Printed aerodynamic hinge moment over the derived s f_n, for a force density with both
-    a chordwise and a normal part (a symbolic identity; 1 when they agree)."""
+    r"""Printed aerodynamic hinge moment over the derived :math:`s f_n`, for a force density with
+    both a chordwise and a normal part (a symbolic identity; 1 when they agree)."""
     f_x, f_n = sp.symbols("f_x f_n", real=True)
     xh = sp.Matrix([1, 0, 0])
     yh, zh = sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])
@@ -207,7 +219,8 @@ def aero_moment_ratio(family: str) -> float:
 
 
 def tip_deflection_ratio(gamma: float = 0.3) -> float:
-    """Printed zeta = (L_f/2) sin(gamma) over the height of the tip in the derived kinematics."""
+    r"""Printed :math:`\zeta = (L_f/2) \sin(\gamma)` over the height of the tip in the derived
+    kinematics."""
     k = kinematics()
     tip = _to_state((k["r"] - k["r_c"]).dot(k["zh"]), k).subs({xi: 0, s: L_f / 2})
     return float(sp.simplify((L_f / 2 * sp.sin(ga)) / tip).subs(ga, gamma))

@@ -9,18 +9,20 @@ them. Numbers come out only through :func:`evaluate`, which lambdifies with a
 
 Assumptions (as the paper states them):
 
-* velocity scale: the weight of a plate of thickness h is held by a pressure rho V^2/2 on
-  its planform, so  V_g = sqrt(2 rho_s g h / rho)  (Experimental Design);
-* bending: at the horizontal instant the pressure rho V_g^2 / 2 acts upward, uniformly over the
-  span, and weight plus inertia rho_s t (a + g) per unit area act downward, with a ~ g
-  (supplement, "Scaling analysis: spanwise non-uniform wings"); moments are taken about the
-  hinge of the flexible part;
+* velocity scale: the weight of a plate of thickness h is held by a pressure :math:`\rho V^2/2` on
+  its planform, so  :math:`V_g = \sqrt{2 \rho_s g h / \rho}`  (Experimental Design);
+* bending: at the horizontal instant the pressure :math:`\rho V_g^2 / 2` acts upward, uniformly over
+  the span, and weight plus inertia :math:`\rho_s t (a + g)` per unit area act downward, with
+  :math:`a \sim g` (supplement, "Scaling analysis: spanwise non-uniform wings"); moments are taken
+  about the hinge of the flexible part;
 * buckling: the ratio of centrifugal to elastic force on a flexible part of length l spinning
-  at Omega, F_c / F_e = (rho_s h_f W l Omega^2 l) / (B / l^2); its fourth root equals the
-  free-free beam eigenvalue beta_1 l = 4.730 when Omega reaches the first bending frequency;
-* transient: (linear) a lift rho L W V_g^2 / 2 turns the path by Delta beta on a circle of
-  radius m V_g^2 / F_L at speed V_g; (angular) a lift torque W F_L spins the wing up to the
-  terminal tumbling rate Omega = 2 pi St V_g / W (supplement, chordwise scaling analysis).
+  at :math:`\Omega`, :math:`F_c / F_e = (\rho_s h_f W l \Omega^2 l) / (B / l^2)`; its fourth root
+  equals the free-free beam eigenvalue :math:`\beta_1 l = 4.730` when :math:`\Omega` reaches the
+  first bending frequency;
+* transient: (linear) a lift :math:`\rho L W V_g^2 / 2` turns the path by :math:`\Delta \beta` on a
+  circle of radius :math:`m V_g^2 / F_L` at speed :math:`V_g`; (angular) a lift torque :math:`W F_L`
+  spins the wing up to the terminal tumbling rate :math:`\Omega = 2 \pi \operatorname{St} V_g / W`
+  (supplement, chordwise scaling analysis).
 
 Sign conventions: forces and moments that bend a flexible part *upward* (cup shape) are
 positive. Units: SI throughout, checked with ``sympy.physics.units`` by :func:`units_of`.
@@ -159,7 +161,7 @@ class Derivation:
 # --- velocity scale and Cauchy number ------------------------------------------------------
 @functools.cache
 def derive_velocity_scale() -> Derivation:
-    """V_g from weight = pressure rho V^2/2 times the planform."""
+    r""":math:`V_g` from weight = pressure :math:`\rho V^2/2` times the planform."""
     d = Derivation("Velocity scale", "vg")
     d.context(
         "Lab frame, vertical force balance on the whole wing (a plate of thickness $h$, planform "
@@ -183,7 +185,7 @@ def velocity_scale() -> sp.Expr:
 
 @functools.cache
 def derive_cauchy_number() -> Derivation:
-    """Cy = (pressure force on a flexible part L_f/2) x (its length)^2 / B."""
+    r"""Cy = (pressure force on a flexible part :math:`L_f/2`) x (its length)^2 / B."""
     d = Derivation("Cauchy number", "cy-derived")
     d.context(
         "Body frame of the wing, one flexible part of length $L_f/2$ loaded by the pressure at "
@@ -214,9 +216,10 @@ def cauchy_number() -> sp.Expr:
 # --- bending direction: moment ratios --------------------------------------------------------
 @functools.cache
 def derive_moment_ratio(family: str) -> Derivation:
-    """M_aero / M_inertia about the hinge of the flexible part, at the horizontal instant.
+    r""":math:`M_{\text{aero}} / M_{\text{inertia}}` about the hinge of the flexible part, at the
+    horizontal instant.
 
-    family : "flexible_tips" (one tip of length L_f/2, about its hinge at L_r/2) or
+    family : "flexible_tips" (one tip of length :math:`L_f/2`, about its hinge at :math:`L_r/2`) or
     "flexible_base" (one half-wing of length L/2, about midspan).
     """
     if family not in ("flexible_tips", "flexible_base"):
@@ -268,11 +271,12 @@ def moment_ratio(family: str) -> sp.Expr:
 
 
 def printed_ratio(key: str, derived, *, a_equals_g: bool = False, **point) -> float:
-    """(printed expression) / (derived expression), simplified.
+    r"""(printed expression) / (derived expression), simplified.
 
-    Both sides are written with V_g = sqrt(2 rho_s g (n+1) h_f / rho) and h = (n+1) h_f (and
-    a = g when ``a_equals_g``). If the ratio is a pure number it is returned; otherwise (the
-    two differ by a dimensional factor) it is evaluated at the paper's numbers and ``point``.
+    Both sides are written with :math:`V_g = \sqrt{2 \rho_s g (n+1) h_f / \rho}` and
+    :math:`h = (n+1) h_f` (and a = g when ``a_equals_g``). If the ratio is a pure number it is
+    returned; otherwise (the two differ by a dimensional factor) it is evaluated at the paper's
+    numbers and ``point``.
     """
     sub = {V_g: sp.sqrt(2 * rho_s * g * (n + 1) * h_f / rho)}
     sub2 = {h: (n + 1) * h_f}
@@ -289,7 +293,8 @@ def printed_ratio(key: str, derived, *, a_equals_g: bool = False, **point) -> fl
 
 @functools.cache
 def derive_bending_flip() -> Derivation:
-    """The flexion ratio lambda at which a flexible base's M_aero/M_inertia reaches 1 (a = g)."""
+    r"""The flexion ratio :math:`\lambda` at which a flexible base's
+    :math:`M_{\text{aero}}/M_{\text{inertia}}` reaches 1 (a = g)."""
     d = Derivation("Flexion ratio of the bending flip", "bending-flip")
     d.context(
         "As the flexible base's moment ratio (moments about midspan).",
@@ -303,14 +308,15 @@ def derive_bending_flip() -> Derivation:
 
 
 def bending_flip_ratio() -> sp.Expr:
-    """The lambda at which M_aero/M_inertia = 1 for a flexible base (with a = g)."""
+    r"""The :math:`\lambda` at which :math:`M_{\text{aero}}/M_{\text{inertia}} = 1` for a flexible
+    base (with a = g)."""
     return derive_bending_flip().result
 
 
 # --- buckling -------------------------------------------------------------------------------
 @functools.cache
 def derive_buckling_number() -> Derivation:
-    """(F_centrifugal / F_elastic)^(1/4) for a flexible part of length ell."""
+    r"""(F_centrifugal / F_elastic)^(1/4) for a flexible part of length :math:`\ell`."""
     d = Derivation("Buckling number", "buckling")
     d.context(
         "Body frame of the tumbling wing; a flexible part of length $\\ell$ at distance of "
@@ -348,7 +354,7 @@ def clamped_free_eigenvalue() -> float:
 # --- transient time scales -------------------------------------------------------------------
 @functools.cache
 def derive_tau_linear() -> Derivation:
-    """Time to turn the path by Delta beta under the lift alone."""
+    r"""Time to turn the path by :math:`\Delta \beta` under the lift alone."""
     d = Derivation("Linear-momentum time scale", "tau-linear")
     d.context(
         "Lab frame, the path of the wing's centre of mass.",
@@ -372,7 +378,8 @@ def derive_tau_linear() -> Derivation:
 
 @functools.cache
 def derive_tau_angular() -> Derivation:
-    """Time to spin up to Omega = 2 pi St V_g / W under a lift torque W F_L."""
+    r"""Time to spin up to :math:`\Omega = 2 \pi \operatorname{St} V_g / W` under a lift torque
+    :math:`W F_L`."""
     d = Derivation("Angular-momentum time scale", "tau-angular")
     d.context(
         "Body frame, rotation about the spanwise axis through the centre of mass.",
@@ -394,7 +401,7 @@ def derive_tau_angular() -> Derivation:
 
 @functools.cache
 def derive_transition() -> Derivation:
-    """I* at which tau_linear = tau_angular."""
+    r"""I* at which :math:`\tau_{\text{linear}} = \tau_{\text{angular}}`."""
     d = Derivation("Crossover of the two time scales", "transition")
     d.context(
         "As the two time scales.",
@@ -467,7 +474,7 @@ PRINTED = {
     "K_2": E * W * h**3 / (3 * L_hat),
 }
 
-#: Which printed expressions take Delta beta in degrees (the rest use radians).
+#: Which printed expressions take :math:`\Delta \beta` in degrees (the rest use radians).
 PRINTED_DEGREES = {"tau_linear", "transition"}
 
 
@@ -508,7 +515,8 @@ def _compiled(expr):
 
 
 def evaluate_printed(key: str, paper: Paper = PAPER, **extra) -> float:
-    """A printed expression's value, with Delta beta in the unit the paper uses for it."""
+    r"""A printed expression's value, with :math:`\Delta \beta` in the unit the paper uses for
+    it."""
     if key in PRINTED_DEGREES:
         sc = paper.scaling
         extra.setdefault("Delta_beta", math.degrees(abs(sc.beta - sc.beta0)))
@@ -560,19 +568,21 @@ CONSISTENT_FAMILIES = ("flexible_tips", "flexible_base", "control")
 
 @functools.cache
 def derive_moment_ratio_consistent(family: str) -> Derivation:
-    r"""M_aero/M_inertia with the wing's acceleration taken from its own force balance.
+    r""":math:`M_{\text{aero}}/M_{\text{inertia}}` with the wing's acceleration taken from its own
+    force balance.
 
-    The paper's closure takes the wing's deceleration a ~ g while its pressure is
-    rho V_g^2/2, the pressure that *balances* the weight (a = 0). Here the pressure is
-    p = rho V^2/2 at any speed V, and the upward acceleration of the whole wing at the
-    horizontal instant follows from Newton's law on the wing of mass m = rho_s h L W,
+    The paper's closure takes the wing's deceleration :math:`a \sim g` while its pressure is
+    :math:`\rho V_g^2/2`, the pressure that *balances* the weight (a = 0). Here the pressure is
+    :math:`p = \rho V^2/2` at any speed V, and the upward acceleration of the whole wing at the
+    horizontal instant follows from Newton's law on the wing of mass :math:`m = \rho_s h L W`,
 
         a = (p L W - m g) / m,
 
-    so that the inertial load rho_s t (a + g) = t p / h per unit area. The ratio then no longer
-    depends on V: n + 1 = 3 for flexible tips, (n + 1)/(1 + n (2 - lambda)) = 3/(5 - 2 lambda)
-    for a flexible base, and exactly 1 for the uniform control (a uniform plate under the load
-    that accelerates it is not bent), where the paper's closure (a = g) would give 1/2.
+    so that the inertial load :math:`\rho_s t (a + g) = t p / h` per unit area. The ratio then no
+    longer depends on V: n + 1 = 3 for flexible tips,
+    :math:`(n + 1)/(1 + n (2 - \lambda)) = 3/(5 - 2 \lambda)` for a flexible base, and exactly 1 for
+    the uniform control (a uniform plate under the load that accelerates it is not bent), where the
+    paper's closure (a = g) would give 1/2.
     """
     if family not in CONSISTENT_FAMILIES:
         raise ValueError(f"family = {family!r}; the allowed values are {CONSISTENT_FAMILIES}")
@@ -618,12 +628,14 @@ def _tidy(expr, form):
 
 
 def moment_ratio_consistent(family: str) -> sp.Expr:
-    """The self-consistent M_aero/M_inertia of :func:`derive_moment_ratio_consistent`."""
+    r"""The self-consistent :math:`M_{\text{aero}}/M_{\text{inertia}}` of
+    :func:`derive_moment_ratio_consistent`."""
     return derive_moment_ratio_consistent(family).result
 
 
 def moment_ratio_uniform_paper_closure() -> sp.Expr:
-    """The paper's closure (V = V_g and a = g) applied to the uniform control: 1/2."""
+    r"""The paper's closure (:math:`V = V_g` and :math:`a = g`) applied to the uniform control:
+    1/2."""
     p = rho * V_g**2 / 2
     ratio = p / (rho_s * (n + 1) * h_f * (a + g))
     return sp.simplify(ratio.subs(V_g, velocity_scale().subs(h, (n + 1) * h_f)).subs(a, g))
@@ -631,16 +643,18 @@ def moment_ratio_uniform_paper_closure() -> sp.Expr:
 
 @functools.cache
 def derive_divergence_threshold(family: str, stiffness_factor=1) -> Derivation:
-    r"""Buckling number N_b = ell (rho_s h_f W Omega^2 / B)^(1/4) at which the hinge model of
-    ``family`` diverges (K = I_x Omega^2), with ell = Lhat.
+    r"""Buckling number :math:`N_b = \ell (\rho_s h_f W \Omega^2 / B)^{1/4}` at which the hinge
+    model of ``family`` diverges :math:`(K = I_x \Omega^2)`, with :math:`\ell = \hat L`.
 
-    The net stiffness of a pane spinning at Omega is K - I_x Omega^2 (the centrifugal moment
-    I_x Omega^2 sin(gamma) cos(gamma) of the hinge equation), so the pane folds at
-    Omega^2 = K / I_x. With K = stiffness_factor * 4 E J / Lhat and I_x of the pane about its
-    hinge (one sheet of the sheet density rho_s; for a flexible base the rigid parts it carries
-    as well), the threshold is a pure number: 12^(1/4) = 1.861 for flexible tips (a clamped-free
-    part; the continuous cantilever's own value is 1.875) and a falling function of lambda for
-    a flexible base, far below the free-free 4.730 that the paper uses.
+    The net stiffness of a pane spinning at :math:`\Omega` is :math:`K - I_x \Omega^2` (the
+    centrifugal moment :math:`I_x \Omega^2 \sin(\gamma) \cos(\gamma)` of the hinge equation), so the
+    pane folds at :math:`\Omega^2 = K / I_x`. With
+    K = ``stiffness_factor`` :math:`\times 4 E J / \hat L` and :math:`I_x` of the pane about its
+    hinge (one sheet of the sheet density :math:`\rho_s`; for
+    a flexible base the rigid parts it carries as well), the threshold is a pure number:
+    :math:`12^{1/4} = 1.861` for flexible tips (a clamped-free part; the continuous cantilever's own
+    value is 1.875) and a falling function of :math:`\lambda` for a flexible base, far below the
+    free-free 4.730 that the paper uses.
     """
     if family not in ("flexible_tips", "flexible_base"):
         raise ValueError(f"family = {family!r}; the allowed values are flexible_tips, "
@@ -685,9 +699,10 @@ def derive_divergence_threshold(family: str, stiffness_factor=1) -> Derivation:
 
 # --- centre-of-mass-consistent thresholds (issue 22): a free body and a heavy rigid end -----
 def _pane(family: str):
-    """[(s0, s1, areal density)] of one moving pane, s from its hinge, and its spring length
-    Lhat (tips: L_f/2; base: the paper's L_f), with L_f = (1 - lambda) L and the rigid parts
-    h_r = h_f (1 + n/lambda) thick (Eq. eq-h-r)."""
+    r"""[(s0, s1, areal density)] of one moving pane, s from its hinge, and its spring length
+    :math:`\hat L` (tips: :math:`L_f/2`; base: the paper's :math:`L_f`), with
+    :math:`L_f = (1 - \lambda) L` and the rigid parts :math:`h_r = h_f (1 + n/\lambda)` thick (Eq.
+    eq-h-r)."""
     sigma = rho_s * h_f
     if family == "flexible_tips":
         return [(0, L_f / 2, sigma)], L_f / 2
@@ -697,7 +712,8 @@ def _pane(family: str):
 
 
 def _nb4(ell, om2):
-    """N^4 = ell^4 rho_s h_f W Omega^2 / B_f at Omega^2 = om2, in lambda (L_f = (1 - lambda) L)."""
+    r""":math:`N^4 = \ell^4 \rho_s h_f W \Omega^2 / B_f` at :math:`\Omega^2` = ``om2``, in
+    :math:`\lambda` (:math:`L_f = (1 - \lambda) L`)."""
     return sp.simplify(sp.simplify(ell**4 * rho_s * h_f * W * om2 / (E * W * h_f**3 / 12))
                        .subs(L_f, (1 - lam) * L))
 
@@ -706,19 +722,20 @@ def _nb4(ell, om2):
 def derive_divergence_threshold_free(family: str) -> Derivation:
     r"""Divergence threshold of the hinge model for a free body: the spin axis through G.
 
-    Both moving panes deflect by gamma (the symmetric mode). A pane point at distance s from
-    its hinge sits s sin(gamma) above the hinge line, and the centre of mass G of the whole wing
-    (mass m = rho_s (n+1) h_f L W) z_G = 2 S sin(gamma)/m above it, S = int s dm of one pane.
-    A free body spins about the axis through G, so the centrifugal load per unit mass is
-    Omega^2 (s sin(gamma) - z_G) and its moment about the hinge is
+    Both moving panes deflect by :math:`\gamma` (the symmetric mode). A pane point at distance s
+    from its hinge sits :math:`s \sin(\gamma)` above the hinge line, and the centre of mass G of the
+    whole wing (mass :math:`m = \rho_s (n+1) h_f L W`) :math:`z_G = 2 S \sin(\gamma)/m` above it,
+    :math:`S = \int s dm` of one pane. A free body spins about the axis through G, so the
+    centrifugal load per unit mass is :math:`\Omega^2 (s \sin(\gamma) - z_G)` and its moment about
+    the hinge is
 
-        M_centrif = Omega^2 sin(gamma) cos(gamma) (I_x - 2 S^2/m),
+        :math:`M_{\text{centrif}} = \Omega^2 \sin(\gamma) \cos(\gamma) (I_x - 2 S^2/m)`,
 
-    the destabilising inertia of the book's H_G (2 I_x - 4 S^2/m for the two panes). With the
-    spring K = 4 E J/Lhat the pane folds at Omega^2 = K/(I_x - 2 S^2/m). As m -> infinity (a
-    hinge on an infinitely heavy body, on the spin axis) this is
-    :func:`derive_divergence_threshold`; for a flexible base (no mass off the panes) I_x -
-    2 S^2/m is each half's moment of inertia about its own centre of mass.
+    the destabilising inertia of the book's :math:`H_G` (:math:`2 I_x - 4 S^2/m` for the two panes).
+    With the spring :math:`K = 4 E J/\hat L` the pane folds at :math:`\Omega^2 = K/(I_x - 2 S^2/m)`.
+    As :math:`m \to \infty` (a hinge on an infinitely heavy body, on the spin axis) this is
+    :func:`derive_divergence_threshold`; for a flexible base (no mass off the panes) :math:`I_x` -
+    :math:`2 S^2/m` is each half's moment of inertia about its own centre of mass.
     """
     layout, ell = _pane(family)
     tag = family.removeprefix("flexible_")
@@ -786,15 +803,17 @@ def derive_divergence_threshold_free(family: str) -> Derivation:
 def derive_end_load_stiffness() -> Derivation:
     r"""The spring of a hinged rigid pane equivalent to a sheet that carries a heavy rigid end.
 
-    A sheet of length ell clamped at its root (for a flexible base: the half-sheet L_f/2, clamped
-    at midspan by symmetry) carries a rigid end whose load (weight, inertia, pressure) has the
-    resultant V_e at a distance a_r beyond the joint: end shear V_e and end moment M_e = V_e a_r.
-    Equating the deflection of the load point with that of a rigid pane on a hinge at the root
-    (the same compliance seen by the load, hence the same strain energy) gives
+    A sheet of length :math:`\ell` clamped at its root (for a flexible base: the half-sheet
+    :math:`L_f/2`, clamped at midspan by symmetry) carries a rigid end whose load (weight, inertia,
+    pressure) has the resultant :math:`V_e` at a distance :math:`a_r` beyond the joint: end shear
+    :math:`V_e` and end moment :math:`M_e = V_e a_r`. Equating the deflection of the load point with
+    that of a rigid pane on a hinge at the root (the same compliance seen by the load, hence the
+    same strain energy) gives
 
-        K_e = E J (ell + a_r)^2 / (ell^3/3 + a_r ell^2 + a_r^2 ell),
+        :math:`K_e = E J (\ell + a_r)^2 / (\ell^3/3 + a_r \ell^2 + a_r^2 \ell)`,
 
-    3 E J/ell for a load at the joint (a_r = 0) and E J/ell for a pure end moment (a_r -> oo).
+    :math:`3 E J/\ell` for a load at the joint :math:`(a_r = 0)` and :math:`E J/\ell` for a pure end
+    moment :math:`(a_r \to \infty)`.
     """
     d = Derivation("Equivalent hinge stiffness under an end load", "hinge-stiffness-end-load")
     d.context(
@@ -835,11 +854,12 @@ def derive_end_load_stiffness() -> Derivation:
 @functools.cache
 def derive_end_load_stiffness_base() -> Derivation:
     r""":func:`derive_end_load_stiffness` for a flexible base under a uniform load on its rigid
-    ends (ell = L_f/2, the end's resultant at a_r = L_r/4 beyond the joint):
+    ends (:math:`\ell = L_f/2`, the end's resultant at :math:`a_r = L_r/4` beyond the joint):
 
-        K_e = 6 E J (2 - lambda)^2 / (L_f (lambda^2 - 2 lambda + 4)),
+        :math:`K_e = 6 E J (2 - \lambda)^2 / (L_f (\lambda^2 - 2 \lambda + 4))`,
 
-    6 E J/L_f as lambda -> 0, 2 E J/L_f as lambda -> 1; the paper's 4 E J/L_f lies between.
+    :math:`6 E J/L_f` as :math:`\lambda \to 0`, :math:`2 E J/L_f` as :math:`\lambda \to 1`; the
+    paper's :math:`4 E J/L_f` lies between.
     """
     d = Derivation("Equivalent hinge stiffness of a flexible base under its rigid ends' load",
                    "hinge-stiffness-base-end-load")
@@ -869,12 +889,13 @@ def derive_divergence_threshold_end_load() -> Derivation:
 
     With the sheet's mass neglected beside the ends', G lies at the height of the ends' own
     centres of mass, so a free body's centrifugal load on each end (per unit mass
-    Omega^2 (z - z_G), z linear along the tilted end) is a pure couple Omega^2 I_G phi, I_G the
-    end's moment of inertia about its own centre; the joint carries no shear. The sheet's end
-    then turns by phi = M_e ell/(E J), so the end folds at Omega^2 = E J/(ell I_G), with
-    ell = L_f/2 and I_G = m_r (L_r/2)^2/12, m_r = rho_s h_f (1 + n/lambda) W L_r/2. In the
-    book's buckling number (formed with ell = L_f) that is
-    N^4 = 192 (1 - lambda)^3/(lambda^2 (lambda + n)).
+    :math:`\Omega^2 (z - z_G)`, z linear along the tilted end) is a pure couple
+    :math:`\Omega^2 I_G \phi`, :math:`I_G` the end's moment of inertia about its own centre; the
+    joint carries no shear. The sheet's end then turns by :math:`\phi = M_e \ell/(E J)`, so the end
+    folds at :math:`\Omega^2 = E J/(\ell I_G)`, with :math:`\ell = L_f/2` and
+    :math:`I_G = m_r (L_r/2)^2/12`, :math:`m_r = \rho_s h_f (1 + n/\lambda) W L_r/2`. In the book's
+    buckling number (formed with :math:`\ell = L_f`) that is
+    :math:`N^4 = 192 (1 - \lambda)^3/(\lambda^2 (\lambda + n))`.
     """
     d = Derivation("Divergence threshold of a free flexible base with heavy rigid ends",
                    "divergence-free-base-end-load")
@@ -928,15 +949,15 @@ def derive_divergence_threshold_end_load() -> Derivation:
 
 
 def divergence_threshold_free(family: str, lam_value: float, paper: Paper = PAPER) -> float:
-    """N_c^G of :func:`derive_divergence_threshold_free` at L_r/L = lam_value."""
+    r""":math:`N_c^G` of :func:`derive_divergence_threshold_free` at :math:`L_r/L` = lam_value."""
     return evaluate(derive_divergence_threshold_free(family).result, paper,
                     **{"lambda": lam_value})
 
 
 def fold_range(threshold, Omega: float, paper: Paper = PAPER, family: str = "flexible_base"):
-    """(lowest, highest) L_r/L in (0, 1) at which the buckling number at ``Omega`` (formed with
-    the design's Lhat) exceeds ``threshold(lambda)``, or None when no ratio folds. The edges are
-    found by bisection between the points of a grid of 0.01."""
+    r"""(lowest, highest) :math:`L_r/L` in (0, 1) at which the buckling number at ``Omega`` (formed
+    with the design's :math:`\hat L`) exceeds ``threshold(lambda)``, or None when no ratio folds.
+    The edges are found by bisection between the points of a grid of 0.01."""
     from flexwing.paper import designs
 
     nb = buckling_number()
@@ -959,7 +980,8 @@ def fold_range(threshold, Omega: float, paper: Paper = PAPER, family: str = "fle
 
 
 def end_load_stiffness_matches_paper() -> float:
-    """The L_r/L at which the flexible base's end-load spring equals the paper's 4 E J/L_f."""
+    r"""The :math:`L_r/L` at which the flexible base's end-load spring equals the paper's
+    :math:`4 E J/L_f`."""
     expr = derive_end_load_stiffness_base().result / (4 * E * J / ((1 - lam) * L))
     roots = [r for r in sp.solve(sp.Eq(sp.simplify(expr), 1), lam) if r.is_real and 0 < r < 1]
     if len(roots) != 1:
@@ -968,22 +990,25 @@ def end_load_stiffness_matches_paper() -> float:
 
 
 def divergence_threshold_end_load(lam_value: float, paper: Paper = PAPER) -> float:
-    """N_c^e of :func:`derive_divergence_threshold_end_load` at L_r/L = lam_value."""
+    r""":math:`N_c^e` of :func:`derive_divergence_threshold_end_load` at :math:`L_r/L` =
+    lam_value."""
     return evaluate(derive_divergence_threshold_end_load().result, paper,
                     **{"lambda": lam_value})
 
 
 def divergence_threshold(family: str, lam_value: float | None = None,
                          stiffness_factor: float = 1, paper: Paper = PAPER) -> float:
-    """N_c of :func:`derive_divergence_threshold` as a number (lam_value for a flexible base)."""
+    r""":math:`N_c` of :func:`derive_divergence_threshold` as a number (lam_value for a flexible
+    base)."""
     expr = derive_divergence_threshold(family, stiffness_factor).result
     extra = {} if lam_value is None else {"lambda": lam_value}
     return evaluate(expr, paper, **extra)
 
 
 #: Normal added mass of a flat plate of chord W and span L (potential flow, per unit span
-#: rho pi W^2 / 4), and the rotary added inertia about mid-chord (per unit span
-#: rho pi W^4 / 128) in units of rho L W^4; neither is in the paper's model nor in flexwing's.
+#: :math:`\rho \pi W^2 / 4`), and the rotary added inertia about mid-chord (per unit span
+#: :math:`\rho \pi W^4 / 128`) in units of :math:`\rho L W^4`; neither is in the paper's model nor
+#: in flexwing's.
 ADDED_MASS_NORMAL = rho * sp.pi * W**2 * L / 4
 ADDED_INERTIA_STAR = sp.pi / 128
 
@@ -991,6 +1016,7 @@ C_D_sym = sp.Symbol("C_D", positive=True)
 
 
 def broadside_speed(C_D=C_D_sym) -> sp.Expr:
-    """Terminal speed of a plate falling broadside with drag coefficient C_D: weight =
-    C_D rho V^2/2 L W. V_g is this speed at C_D = 1, the pressure coefficient it assumes."""
+    r"""Terminal speed of a plate falling broadside with drag coefficient :math:`C_D`: weight =
+    :math:`C_D \rho V^2/2 L W`. :math:`V_g` is this speed at :math:`C_D = 1`, the pressure
+    coefficient it assumes."""
     return sp.sqrt(2 * rho_s * g * h / (C_D * rho))

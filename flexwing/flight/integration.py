@@ -1,13 +1,13 @@
-"""Integrate a model from release until the wing has fallen the release height H.
+r"""Integrate a model from release until the wing has fallen the release height H.
 
 The integrator is LSODA (``scipy.integrate.odeint``), advanced in chunks on a fixed output grid
 of step ``dt_out``. Events are exact, whatever ``dt_out``: the landing z = -H (and a hinge
-reaching abs(gamma) = 90 deg) is bracketed between two grid points, a first guess is the root
-of the cubic Hermite interpolant of z (slopes v_z), and the guess is refined by Newton steps on the
-integrated solution itself (re-integrating from the grid point before the event each time,
-bisection as a safeguard) until abs(z + H) < ``EVENT_TOL`` (1e-9 m; 1e-9 rad for the hinge).
-:func:`integrate` returns the output grid, the states and whether the wing landed; :func:`frame`
-makes the table of a flight (state, angle of attack, speed, accelerations).
+reaching :math:`\lvert \gamma\rvert = 90^\circ`) is bracketed between two grid points, a first guess
+is the root of the cubic Hermite interpolant of z (slopes :math:`v_z`), and the guess is refined by
+Newton steps on the integrated solution itself (re-integrating from the grid point before the event
+each time, bisection as a safeguard) until abs(z + H) < ``EVENT_TOL`` (1e-9 m; 1e-9 rad for the
+hinge). :func:`integrate` returns the output grid, the states and whether the wing landed;
+:func:`frame` makes the table of a flight (state, angle of attack, speed, accelerations).
 
 Failures are named (:mod:`flexwing.base.errors`): ``HingeFolded``, ``LeftPhysicalRange`` and
 ``IntegratorGaveUp``, subclasses of ``FlightError``, each with the time and the state as data.
@@ -45,10 +45,11 @@ def state_names(n):
 
 
 def _check_state(ts, ys, t0):
-    """Raise a named FlightError at the first output row that is non-finite or unphysical.
+    r"""Raise a named FlightError at the first output row that is non-finite or unphysical.
 
-    Returns the index of the first row where a hinged pane has folded (abs(gamma) >= 90 deg), or
-    None: the caller locates that event exactly (see :func:`_locate_event`)."""
+    Returns the index of the first row where a hinged pane has folded
+    :math:`(\lvert \gamma\rvert \ge 90^\circ)`, or None: the caller locates that event exactly (see
+    :func:`_locate_event`)."""
     names = state_names(ys.shape[1])
     bad_nan = ~np.all(np.isfinite(ys), axis=1)
     speed = np.hypot(ys[:, 2], ys[:, 3])
@@ -105,11 +106,11 @@ def _odeint(f, y0, ts, p, rtol, atol):
 
 
 def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT, chunk=1.0):
-    """Integrate ``rhs`` from ``y0`` until ``y[1] = z = -H``; returns (t, Y, landed).
+    r"""Integrate ``rhs`` from ``y0`` until ``y[1] = z = -H``; returns (t, Y, landed).
 
-    Every model's state starts [x, z, v_x, v_z, theta, thetadot, ...]. A model registered with
-    :mod:`flexwing.base.compiled` runs compiled (or, with ``FLEXWING_COMPILED=0``, as its
-    plain-Python reference); any other ``rhs(t, y, p)`` is called as it is. Under
+    Every model's state starts :math:`[x, z, v_x, v_z, \theta, \dot\theta, \ldots]`. A model
+    registered with :mod:`flexwing.base.compiled` runs compiled (or, with ``FLEXWING_COMPILED=0``,
+    as its plain-Python reference); any other ``rhs(t, y, p)`` is called as it is. Under
     ``FLEXWING_PERTURB`` (:mod:`flexwing.base.perturb`) the start and the tolerance move."""
     H, t_max, rtol, atol, dt_out = validate.integration_settings(
         H=H, t_max=t_max, rtol=rtol, atol=atol, dt_out=dt_out, n_state=len(y0))
@@ -141,12 +142,13 @@ def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT
 
 
 def _landing(H):
-    """Event function of the landing: g = -(z + H) >= 0 once fallen H, dg/dt = -v_z."""
+    r"""Event function of the landing: g = -(z + H) >= 0 once fallen H, :math:`dg/dt = -v_z`."""
     return lambda y: (-(y[1] + H), -y[3])
 
 
 def _fold(y):
-    """Event function of a hinge fold: g = abs(gamma) - 90 deg, dg/dt = sign(gamma) gammadot."""
+    r"""Event function of a hinge fold: :math:`g = \lvert \gamma\rvert - 90^\circ`,
+    :math:`dg/dt = \operatorname{sign}(\gamma) \dot\gamma`."""
     return abs(y[6]) - math.pi / 2, math.copysign(1.0, y[6]) * y[7]
 
 
@@ -174,9 +176,9 @@ def _hermite_root(t0, t1, g0, r0, g1, r1):
 
 
 def _locate_event(rhs, p, ta, ya, tb, yb, event, rtol, atol, tol=None, max_iter=60):
-    """(t, y) where ``event(y)[0]`` crosses zero (from < 0 to >= 0) between grid points a, b.
+    r"""(t, y) where ``event(y)[0]`` crosses zero (from < 0 to >= 0) between grid points a, b.
 
-    ``event(y)`` returns (g, dg/dt). The first guess is the Hermite root between the grid
+    ``event(y)`` returns :math:`(g, dg/dt)`. The first guess is the Hermite root between the grid
     points; then safeguarded Newton steps on the integrated solution, re-integrating from
     (ta, ya) each time, until abs(g) < ``tol`` (default ``EVENT_TOL``). Independent of the grid."""
     tol = EVENT_TOL if tol is None else tol
@@ -209,7 +211,7 @@ def _locate_event(rhs, p, ta, ya, tb, yb, event, rtol, atol, tol=None, max_iter=
 
 
 def frame(t, Y, p, model=rigid) -> pd.DataFrame:
-    """The DataFrame of a rigid-model flight: state, alpha, speed and accelerations."""
+    r"""The DataFrame of a rigid-model flight: state, :math:`\alpha`, speed and accelerations."""
     Y = np.asarray(Y, dtype=float)
     th, vx, vz = Y[:, 4], Y[:, 2], Y[:, 3]
     acc = compiled.derivatives(model.rhs, t, Y, p)  # one compiled call for all rows

@@ -1,40 +1,47 @@
-"""Flight metrics, as the paper defines them, from a flight's DataFrame.
+r"""Flight metrics, as the paper defines them, from a flight's DataFrame.
 
-Phase. The wing is edge-on (chord vertical) whenever theta = -90 deg + k 180 deg; its phase is
-phi(t) = +-(theta(t) + 90 deg) / 180 deg (sign: the sense of tumbling), so phi grows by one per
-half-turn. A symmetric plate repeats its motion every half-turn, so averages over whole
-half-turns do not see the oscillation inside one turn.
+Phase. The wing is edge-on (chord vertical) whenever :math:`\theta = -90^\circ + k 180^\circ`; its
+phase is :math:`\phi(t) = \pm (\theta(t) + 90^\circ) / 180^\circ` (sign: the sense of tumbling), so
+:math:`\phi` grows by one per half-turn. A symmetric plate repeats its motion every half-turn, so
+averages over whole half-turns do not see the oscillation inside one turn.
 
 Half-turns (``half_turns``, for tables and figures). For half-turn k, between consecutive
-edge-on instants t_k, t_{k+1}::
+edge-on instants :math:`t_k` and :math:`t_{k+1}`:
 
-    beta_k  = atan(-(z_{k+1} - z_k) / (x_{k+1} - x_k))      descent angle
-    V_k     = mean |v| over the half-turn                     translational speed
-    Omega_k = pi / (t_{k+1} - t_k)                            tumbling rate
+.. math::
+
+    \beta_k &= \arctan\left(-\frac{z_{k+1} - z_k}{x_{k+1} - x_k}\right)
+        \qquad \text{descent angle} \\
+    V_k &= \text{mean of } \lvert\mathbf{v}\rvert \text{ over the half-turn}
+        \qquad \text{translational speed} \\
+    \Omega_k &= \pi / (t_{k+1} - t_k) \qquad \text{tumbling rate}
 
 Phase-locked windows (``window``, the terminal values). A window of N half-turns ending at
-time t_e starts at the instant t_a where the phase is phi(t_e) - N (interpolated between
-samples), so it spans exactly N half-turns *whatever the phase at t_e*. Over it::
+time :math:`t_e` starts at the instant :math:`t_a` where the phase is :math:`\phi(t_e) - N`
+(interpolated between samples), so it spans exactly N half-turns whatever the phase at :math:`t_e`.
+Over it:
 
-    beta  = atan(-(z(t_e) - z(t_a)) / |x(t_e) - x(t_a)|)
-    V     = (1 / (t_e - t_a)) integral |v| dt
-    Omega = N pi / (t_e - t_a)
+.. math::
+
+    \beta = \arctan\left(-\frac{z(t_e) - z(t_a)}{\lvert x(t_e) - x(t_a)\rvert}\right), \quad
+    V = \frac{1}{t_e - t_a} \int_{t_a}^{t_e} \lvert\mathbf{v}\rvert \, dt, \quad
+    \Omega = \frac{N \pi}{t_e - t_a}
 
 Terminal values (``terminal``) use the window of ``n_last`` half-turns ending at the end of a
 flight long enough to be periodic (a long fall, the terminal regime). The end of a flight, its
 landing, moves continuously with the design, and so does the window: neighbouring designs give
 neighbouring values. (Averaging the last n whole edge-on-to-edge-on half-turns instead makes
 the window jump by one half-turn whenever one more edge-on instant fits before the landing,
-which made V and beta jump between neighbouring designs; the tests show the difference.)
-The Strouhal number follows the supplement, St = Omega W / (2 pi V_g). The terminal glide line
-passes through the window's mean position with slope -tan(beta).
+which made V and :math:`\beta` jump between neighbouring designs; the tests show the difference.)
+The Strouhal number follows the supplement, :math:`\operatorname{St} = \Omega W / (2 \pi V_g)`. The
+terminal glide line passes through the window's mean position with slope :math:`-\tan(\beta)`.
 
 Transient duration (main text, "Chordwise-heterogeneous wings"): the time needed to reach a
-phase-averaged descent angle within 2 deg of the terminal one. flexwing slides a one-half-turn
-phase-locked window along the flight, beta_1(t) = beta of the half-turn *ending at t*, and takes
-the last time beta_1 enters the band and stays in it, interpolated between output samples: its
-resolution is the output step, not the half-turn (given the half-turn table instead, the
-answer is quantised to whole half-turns, pi / Omega ~ 0.1 s, and says so).
+phase-averaged descent angle within 2° of the terminal one. flexwing slides a one-half-turn
+phase-locked window along the flight, :math:`\beta_1(t) = \beta` of the half-turn *ending at t*, and
+takes the last time :math:`\beta_1` enters the band and stays in it, interpolated between output
+samples: its resolution is the output step, not the half-turn (given the half-turn table instead,
+the answer is quantised to whole half-turns, :math:`\pi / \Omega \sim 0.1` s, and says so).
 """
 
 from __future__ import annotations
@@ -48,7 +55,8 @@ HALF_TURN_COLUMNS = ["t0", "t1", "beta", "V", "Omega", "x0", "z0", "x1", "z1"]
 
 
 def phase(df: pd.DataFrame) -> np.ndarray:
-    """phi(t): +-(theta + 90 deg)/180 deg, increasing by one per half-turn (either sense)."""
+    r""":math:`\phi(t)`: :math:`\pm (\theta + 90^\circ)/180^\circ`, increasing by one per half-turn
+    (either sense)."""
     th = df["theta"].to_numpy()
     direction = 1.0 if th[-1] >= th[0] else -1.0
     return direction * (th + math.pi / 2) / math.pi
@@ -116,10 +124,10 @@ def _last_time_at_phase(t, ph, target):
 
 
 def window(df: pd.DataFrame, n: float, t_end: float | None = None) -> dict:
-    """Phase-locked averages over exactly ``n`` half-turns ending at ``t_end`` (default: the
-    end of the flight): beta (deg), V (m/s), Omega (rad/s), the window's start and end times
-    and its mean position (x_mean, z_mean). Raises ValueError when the flight has not turned
-    through ``n`` half-turns before ``t_end``."""
+    r"""Phase-locked averages over exactly ``n`` half-turns ending at ``t_end`` (default: the
+    end of the flight): :math:`\beta` (deg), V (m/s), :math:`\Omega` (rad/s), the window's start and
+    end times and its mean position :math:`(x_{\text{mean}}, z_{\text{mean}})`. Raises ValueError
+    when the flight has not turned through ``n`` half-turns before ``t_end``."""
     return _window(_series(df), n, t_end)
 
 
@@ -156,11 +164,11 @@ def _window(a: dict, n: float, t_end: float | None) -> dict:
 
 
 def terminal(df: pd.DataFrame, W: float, V_g: float, n_last: int = 6) -> dict:
-    """Terminal beta (deg), V (m/s), Omega (rad/s), St over the phase-locked window of the last
-    ``n_last`` half-turns of the flight (see the module docstring); ``beta_spread`` is the
-    range of the one-half-turn descent angles inside the window (how periodic it is) and
-    ``glide_intercept`` the depth at x = 0 of the terminal glide line (whichever way the wing
-    glides: it uses |x|)."""
+    r"""Terminal :math:`\beta` (deg), V (m/s), :math:`\Omega` (rad/s), St over the phase-locked
+    window of the last ``n_last`` half-turns of the flight (see the module docstring);
+    ``beta_spread`` is the range of the one-half-turn descent angles inside the window (how periodic
+    it is) and ``glide_intercept`` the depth at x = 0 of the terminal glide line (whichever way the
+    wing glides: it uses |x|)."""
     a = _series(df)
     w = _window(a, n_last, None)
     ends = np.linspace(w["t1"] - (n_last - 1) * (w["t1"] - w["t0"]) / n_last, w["t1"], n_last)
@@ -177,7 +185,7 @@ def terminal(df: pd.DataFrame, W: float, V_g: float, n_last: int = 6) -> dict:
 
 
 def sliding_beta(df: pd.DataFrame, window: float = 1) -> pd.DataFrame:
-    """beta_n(t): the descent angle over the ``window`` half-turns ending at each sample t
+    r""":math:`\beta_n(t)`: the descent angle over the ``window`` half-turns ending at each sample t
     (deg; n = 1 by default); NaN before the wing has turned through that many."""
     t, ph = df["t"].to_numpy(), phase(df)
     t_a = _time_at_phase(t, ph, ph - float(window))
@@ -191,7 +199,7 @@ def sliding_beta(df: pd.DataFrame, window: float = 1) -> pd.DataFrame:
 
 def transient_duration(data: pd.DataFrame, beta_terminal: float, band: float = 2.0, *,
                        window: float = 1, entry: str = "last") -> float:
-    """Time from which the phase-averaged descent angle stays within ``band`` deg of
+    r"""Time from which the phase-averaged descent angle stays within ``band`` deg of
     ``beta_terminal`` (``entry`` "last", flexwing's reading), or at which it first enters the
     band (``entry`` "first"); the phase average runs over ``window`` half-turns (a flight's
     DataFrame only).
@@ -200,8 +208,8 @@ def transient_duration(data: pd.DataFrame, beta_terminal: float, band: float = 2
     :func:`sliding_beta` is used and the entry into the band is interpolated between samples
     (resolution: the output step). Given the half-turn table of :func:`half_turns` instead,
     the answer is the end of the first whole half-turn after which every later one stays in
-    the band (resolution: one half-turn, pi / Omega). Raises ValueError if the band is never
-    reached, never NaN."""
+    the band (resolution: one half-turn, :math:`\pi / \Omega`). Raises ValueError if the band is
+    never reached, never NaN."""
     if entry not in ("last", "first"):
         raise ValueError(f"entry = {entry!r}; the allowed values are 'last', 'first'")
     if not math.isfinite(beta_terminal):
@@ -244,13 +252,13 @@ def transient_duration(data: pd.DataFrame, beta_terminal: float, band: float = 2
 
 
 def horizontal_deflection(df: pd.DataFrame, t_from: float = 0.0) -> pd.DataFrame:
-    """Pane deflection in the lab at the instants the middle of the wing is horizontal.
+    r"""Pane deflection in the lab at the instants the middle of the wing is horizontal.
 
-    At theta = k pi the wing's normal z_hat points up (k even) or down (k odd); a pane raised by
-    gamma in the wing's frame is raised by gamma cos(theta) in the lab. Returns one row per
-    horizontal instant after ``t_from`` with the lab deflection angle in degrees (> 0: the
-    moving panes are above the hinge, a cup shape for tips and a cap shape inverted for a
-    flexible middle, see the spanwise chapter).
+    At :math:`\theta = k \pi` the wing's normal :math:`\hat z` points up (k even) or down (k odd); a
+    pane raised by :math:`\gamma` in the wing's frame is raised by :math:`\gamma \cos(\theta)` in
+    the lab. Returns one row per horizontal instant after ``t_from`` with the lab deflection angle
+    in degrees (> 0: the moving panes are above the hinge, a cup shape for tips and a cap shape
+    inverted for a flexible middle, see the spanwise chapter).
     """
     if "gamma" not in df:
         raise ValueError("this flight has no hinge (column 'gamma'): no deflection to measure")
@@ -270,9 +278,9 @@ def horizontal_deflection(df: pd.DataFrame, t_from: float = 0.0) -> pd.DataFrame
 
 
 def horizontal_accelerations(df: pd.DataFrame, g: float, from_fraction: float = 0.5) -> np.ndarray:
-    """The vertical acceleration a_z / g (upward positive: the fall decelerating) at the
-    instants the wing is horizontal (theta = k pi, interpolated between samples), over the part
-    of the flight after ``from_fraction`` of its duration (steady tumbling, for a long fall).
+    r"""The vertical acceleration :math:`a_z / g` (upward positive: the fall decelerating) at the
+    instants the wing is horizontal (:math:`\theta = k \pi`, interpolated between samples), over the
+    part of the flight after ``from_fraction`` of its duration (steady tumbling, for a long fall).
     ValueError when that part holds fewer than 4 such instants."""
     t, th, az = df["t"].to_numpy(), df["theta"].to_numpy(), df["az"].to_numpy()
     k = np.floor(th / math.pi + 1e-12)

@@ -1,9 +1,9 @@
-"""The release height H, inferred from the paper's quoted glides.
+r"""The release height H, inferred from the paper's quoted glides.
 
 The paper does not state H. :func:`release_height_estimates` infers it from the four
 (descent angle, range) pairs quoted in "Flight performance". A wing that glides at its terminal
-angle beta covers x = H_glide / tan(beta), so each pair gives a glide height
-H_glide = x tan(beta); the four agree to 4 % (0.90-0.93 m) and flexwing takes their mean
+angle :math:`\beta` covers x = H_glide :math:`/ \tan(\beta)`, so each pair gives a glide height
+H_glide = :math:`x \tan(\beta)`; the four agree to 4 % (0.90-0.93 m) and flexwing takes their mean
 (:func:`glide_height`). But a wing released edge-on first drops almost freely before it tumbles:
 in the rigid model, the control's terminal glide line meets x = 0 at a depth d below the release
 point (:func:`transient_drop`). The release height is H = H_glide + d
@@ -23,7 +23,7 @@ from flexwing.flight import integration, metrics
 from flexwing.models import rigid
 from flexwing.paper import designs, quoted
 
-#: The registry rows that hold the quoted (beta, range) pairs used to infer H (read through
+#: The registry rows that hold the quoted (:math:`\beta`, range) pairs used to infer H (read through
 #: flexwing.paper.quoted, so that this layer never imports the registry).
 H_SOURCES = quoted.H_SOURCES
 
@@ -33,8 +33,9 @@ TRANSIENT_FALL = 6.0
 
 
 def release_height_estimates(leave_out: str | None = None) -> dict[str, float]:
-    """H = x tan(beta) (m) for each quoted (beta, range) pair, optionally without the pair of
-    wing ``leave_out`` ("flight.control", "flight.tips075", ...; for the leave-one-out check)."""
+    r""":math:`H = x \tan(\beta)` (m) for each quoted (:math:`\beta`, range) pair, optionally
+    without the pair of wing ``leave_out`` ("flight.control", "flight.tips075", ...; for the
+    leave-one-out check)."""
     est = quoted.glide_heights()
     if leave_out is not None:
         if leave_out not in est:

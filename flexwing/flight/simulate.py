@@ -55,14 +55,16 @@ MODELS = tuple(models.FLIGHT)
 
 #: Largest multiple of the hinge stiffness K the articulated model is flown with. Beyond it the
 #: hinge rings so fast and so little that LSODA can spend minutes on it (measured: factor 1e8
-#: on flexible tips at L_r/L = 0.25 took 215 s); the rigid model is the limit of such a wing.
+#: on flexible tips at :math:`L_r/L = 0.25` took 215 s); the rigid model is the limit of such a
+#: wing.
 MAX_STIFFNESS_FACTOR = 1e6
 
 
 def _check_flight_inputs(wing, paper, form, I, model, n_quad, stiffness_factor, hinge_terms,
                          induced_drag_cut, require_landing):
-    """Check everything ``fly`` takes except the integration settings; returns the wing (rebuilt
-    from ``paper`` when one is given), the paper, the model's name and n_quad as an int."""
+    r"""Check everything ``fly`` takes except the integration settings; returns the wing (rebuilt
+    from ``paper`` when one is given), the paper, the model's name and :math:`n_{\text{quad}}` as an
+    int."""
     if not isinstance(wing, Wing):
         raise ValueError(f"wing = {wing!r} must be a flexwing.paper.designs.Wing (e.g. "
                          "designs.control() or designs.Wing('flexible_tips', 0.5))")
@@ -123,9 +125,9 @@ def coupled_options(options: dict) -> dict:
 
 
 def model_for(wing: Wing, model: str | None = None) -> str:
-    """"articulated" for a spanwise design with a flexible part, else "rigid"; "coupled"
+    r""""articulated" for a spanwise design with a flexible part, else "rigid"; "coupled"
     (flexwing's extension, :mod:`flexwing.models.coupled`) only when asked for; a wing
-    without a hinge (L_r/L = 1) is the rigid plate in the coupled model too."""
+    without a hinge :math:`(L_r/L = 1)` is the rigid plate in the coupled model too."""
     if model is None:
         return "articulated" if wing.is_spanwise and wing.ratio < 1.0 else "rigid"
     if model not in MODELS:
@@ -141,7 +143,7 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
         model: str | None = None, n_quad: int = articulated.N_QUAD, stiffness_factor: float = 1.0,
         hinge_terms: str | None = None, induced_drag_cut: float = 0.0,
         model_options: dict | None = None) -> Flight:
-    """Fly ``wing`` from release until it has fallen ``H``.
+    r"""Fly ``wing`` from release until it has fallen ``H``.
 
     ``H`` defaults to :func:`flexwing.flight.release.release_height`; ``form`` to
     ``Assumptions.coefficient_form``; ``I`` overrides the wing's moment of inertia.
@@ -154,7 +156,7 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
     ``articulated.PAPER_MODEL``; a name of ``articulated.HINGE_TERMS`` picks a variant), and
     so does ``induced_drag_cut`` (the wind-tunnel chapter's
     extension); giving them for a control or chordwise wing, which has no hinge, is an error,
-    not ignored (a spanwise wing at L_r/L = 1 takes them, so that sweeps can pass them to
+    not ignored (a spanwise wing at :math:`L_r/L = 1` takes them, so that sweeps can pass them to
     every design; the rigid plate it flies has no hinge for them to act on). ``atol`` defaults to
     the model's ``ATOL`` (per state). ``model_options`` are keyword arguments of the chosen
     model's ``params`` (e.g. ``forces``, ``k_normal`` of :mod:`flexwing.models.added_mass`).

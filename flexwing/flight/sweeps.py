@@ -34,8 +34,8 @@ N_LAST = 4  # half-turns of the flight averages (the phase-locked window ending 
 
 
 def _terminal_columns(wing, kwargs: dict) -> dict:
-    """beta, V, Omega from the terminal regime: the phase-locked window at the end of a long
-    fall of the same design and model (NaN, with the reason, when that fall fails)."""
+    r""":math:`\beta`, V, :math:`\Omega` from the terminal regime: the phase-locked window at the
+    end of a long fall of the same design and model (NaN, with the reason, when that fall fails)."""
     try:
         g = simulate.fly(wing, **dict(kwargs, H=LONG_FALL))
         term = metrics.terminal(g.df, wing.W, wing.V_g)
@@ -47,11 +47,12 @@ def _terminal_columns(wing, kwargs: dict) -> dict:
 
 
 def flight_row(family: str, ratio: float, kwargs: dict | None = None) -> dict:
-    """Fly one design and summarise it (one sweep row): range, duration and peak tumbling rate
-    of the flight from H; terminal beta, V, Omega from the terminal regime of a long fall
-    (``terminal_status`` says why they are NaN when that fall fails); and the flight averages
-    beta_flight, V_flight, Omega_flight over the phase-locked window of the last ``N_LAST``
-    half-turns before the landing from H (continuous in the design, but not terminal)."""
+    r"""Fly one design and summarise it (one sweep row): range, duration and peak tumbling rate
+    of the flight from H; terminal :math:`\beta`, V, :math:`\Omega` from the terminal regime of a
+    long fall (``terminal_status`` says why they are NaN when that fall fails); and the flight
+    averages :math:`\beta`, :math:`V`, :math:`\Omega` (``beta_flight``, ``V_flight``,
+    ``Omega_flight``) over the phase-locked window of the last ``N_LAST`` half-turns before the
+    landing from H (continuous in the design, but not terminal)."""
     kwargs = dict(kwargs or {})
     wing = designs.Wing(family, ratio)
     row = {"family": family, "ratio": ratio, "I_star": wing.I_star, "Cy": wing.Cy}
@@ -107,8 +108,8 @@ def chordwise_row(family: str, ratio: float, kwargs: dict | None = None) -> dict
 
 
 def map_row(lam: float, wr: float, kwargs: dict | None = None) -> dict:
-    """Range of a tip-flexible wing whose rigid middle carries its extra sheets in a
-    mid-chord strip of width W_r (the design map)."""
+    r"""Range of a tip-flexible wing whose rigid middle carries its extra sheets in a
+    mid-chord strip of width :math:`W_r` (the design map)."""
     I = designs.tips_with_thick_middle_I(lam, wr)
     wing = designs.flexible_tips(lam) if lam < 1 else designs.thick_middle(wr)
     row = {"L_r/L": lam, "W_r/W": wr, "I_star": I / (wing.paper.materials.rho * wing.L
@@ -192,7 +193,7 @@ def sweep(family: str, ratios, *, processes: int | None = None, progress=None,
 
 def design_map(lams, wrs, *, processes: int | None = None, progress=None,
                executor: Executor | None = None, **fly_kwargs) -> pd.DataFrame:
-    """Range over a grid of (L_r/L, W_r/W) for tip-flexible wings with a thick middle
+    r"""Range over a grid of :math:`(L_r/L, W_r/W)` for tip-flexible wings with a thick middle
     (``processes`` and ``executor`` as in :func:`sweep`)."""
     tasks = [("map", float(a), float(b), fly_kwargs) for a in lams for b in wrs]
     return run_tasks(tasks, processes, progress, executor)

@@ -3,24 +3,29 @@ r"""Rigid plate with added mass: flexwing's extension beyond the paper.
 The paper's balance laws (:mod:`flexwing.models.rigid`) move the wing as if the air it pushes had
 no inertia. Here the plate carries the air's potential-flow inertia (derived in
 :mod:`flexwing.derive.kirchhoff`): per wing of span L and chord W = 2a, thickness h = 2b (strip
-theory)::
+theory):
 
-    m_n = k_n rho pi a^2 L                    normal added mass       (0.20 g for the control)
-    m_t = k_t rho pi b^2 L                    tangential added mass   (ellipse of semi-axes a, b)
-    I_a = k_r rho pi (a^2 - b^2)^2 L / 8      rotary added inertia, about the mid-chord
+.. math::
 
-and moves by Kirchhoff's equations in the body frame (u = v . x_hat, w = v . z_hat)::
+    m_n &= k_n \rho \pi a^2 L \qquad \text{normal added mass (0.20 g for the control)} \\
+    m_t &= k_t \rho \pi b^2 L \qquad \text{tangential added mass (ellipse of semi-axes } a, b) \\
+    I_a &= k_r \rho \pi (a^2 - b^2)^2 L / 8 \qquad \text{rotary added inertia, about the mid-chord}
 
-    (m + m_t) du/dt = (m + m_n) thetadot w + F_u - W_g sin(theta)
-    (m + m_n) dw/dt = -(m + m_t) thetadot u + F_w - W_g cos(theta)
-    (I + I_a) thetaddot = (m_t - m_n) u w + M                       (Munk moment + torques)
+and moves by Kirchhoff's equations in the body frame
+:math:`(u = v \cdot \hat x, w = v \cdot \hat z)`:
+
+.. math::
+
+    (m + m_t) \dot u &= (m + m_n) \dot\theta w + F_u - W_g \sin\theta \\
+    (m + m_n) \dot w &= -(m + m_t) \dot\theta u + F_w - W_g \cos\theta \\
+    (I + I_a) \ddot\theta &= (m_t - m_n) u w + M \quad \text{(Munk moment + torques)}
 
 ``k_n, k_t, k_r`` (default 1, the two-dimensional values) scale each added mass; 0 removes it.
 With all three 0 the model is the paper's (tested to machine precision against ``rigid``).
 
 Forces (``forces``), sign conventions of :mod:`flexwing.models.aero`:
 
-* ``"paper"``: the paper's laws unchanged: lift c_L, drag c_D, rotational lift
+* ``"paper"``: the paper's laws unchanged: lift :math:`c_L`, drag :math:`c_D`, rotational lift
   ``rho L Gamma_R v_perp`` with ``Gamma_R = C_R W^2 thetadot / 2``, lift torque
   ``-e W F_L(alpha)``, dissipative torque ``mu rho L W^4 thetadot abs(thetadot)``; weight
   ``W_g = m g``.
@@ -81,8 +86,9 @@ class Params(NamedTuple):
 
 
 def apw_coefficients(apw: APWForms = APW):
-    """APW's c_L = C_T sin 2a and c_D = A - B cos 2a = (A-B) cos^2 a + (A+B) sin^2 a, as the
-    constants of the sinusoidal form of :func:`flexwing.models.aero.lift_drag`."""
+    r"""APW's :math:`c_L = C_T \sin 2a` and
+    :math:`c_D = A - B \cos 2a = (A-B) \cos^2 a + (A+B) \sin^2` a, as the constants of the
+    sinusoidal form of :func:`flexwing.models.aero.lift_drag`."""
     return (FORM_CODES["sinusoidal"], float(apw.C_T), float(apw.A + apw.B),
             float(apw.A - apw.B), 0.0)
 
@@ -98,7 +104,8 @@ def check_apw(apw: APWForms) -> APWForms:
 
 def added_masses(wing: Wing, paper: Paper | None = None, k_normal: float = 1.0,
                  k_tangential: float = 1.0, k_rotary: float = 1.0) -> dict:
-    """m_n, m_t (kg) and I_a (kg m^2) of ``wing`` (strip theory, scaled by the k's)."""
+    r""":math:`m_n`, :math:`m_t` (kg) and :math:`I_a` (kg m²) of ``wing`` (strip theory, scaled by
+    the k's)."""
     paper = paper or wing.paper
     k_normal, k_tangential, k_rotary = (
         validate.real(name, k, 0.0, K_MAX, why=f"multiple of the potential-flow {what}; "
@@ -184,7 +191,8 @@ def initial_state(paper: Paper = PAPER):
 
 
 def kinetic_energy(y, p: Params) -> float:
-    """Kinetic energy of plate and fluid, (m+m_t)u^2/2 + (m+m_n)w^2/2 + (I+I_a)thetadot^2/2."""
+    r"""Kinetic energy of plate and fluid,
+    :math:`(m+m_t)u^2/2 + (m+m_n)w^2/2 + (I+I_a)\dot\theta^2/2`."""
     c, s = math.cos(y[4]), math.sin(y[4])
     u, w = y[2] * c + y[3] * s, -y[2] * s + y[3] * c
     return 0.5 * ((p.m + p.m_t) * u * u + (p.m + p.m_n) * w * w + (p.I + p.I_a) * y[5] ** 2)
@@ -198,13 +206,14 @@ def energy(y, p: Params) -> float:
 # ------------------------------------------------------------- APW's dimensionless variables
 def apw_dimensionless(I_star: float, apw: APWForms = APW, inertia: str = "ellipse",
                       beta: float = 0.0) -> Params:
-    """APW's dimensionless plate as :class:`Params`: lengths in half-chords a, masses in
-    pi rho a^2 (per unit span), forces in the buoyancy-corrected weight, so that the plate's
-    mass is I*, the normal added mass 1, the rotary added inertia 1/8 and the weight 1.
+    r"""APW's dimensionless plate as :class:`Params`: lengths in half-chords a, masses in
+    :math:`\pi \rho a^2` (per unit span), forces in the buoyancy-corrected weight, so that the
+    plate's mass is I*, the normal added mass 1, the rotary added inertia 1/8 and the weight 1.
 
-    ``inertia`` gives the plate's own moment of inertia: ``"ellipse"`` I = I* (1 + beta^2)/4
-    (an elliptic plate, APW's geometry), ``"rectangle"`` I = I* (1 + beta^2)/3 (a rectangular
-    plate of chord 2a, flexwing's wings). ``beta`` = b/a is the thickness ratio."""
+    ``inertia`` gives the plate's own moment of inertia: ``"ellipse"``
+    :math:`I = I^* (1 + \beta^2)/4` (an elliptic plate, APW's geometry), ``"rectangle"``
+    :math:`I = I^* (1 + \beta^2)/3` (a rectangular plate of chord 2a, flexwing's wings). ``beta`` =
+    b/a is the thickness ratio."""
     I_star = validate.real("I_star", I_star, 0.0, I_STAR_MAX, lo_open=True,
                            why="APW's dimensionless mass m / (pi rho a^2)")
     beta = validate.real("beta", beta, 0.0, 1.0, hi_open=True,
@@ -221,7 +230,8 @@ def apw_dimensionless(I_star: float, apw: APWForms = APW, inertia: str = "ellips
 
 def apw_state(u: float, v: float, omega: float, theta: float, x: float = 0.0,
               y: float = 0.0) -> list:
-    """flexwing's state from APW's (body-frame velocity u, v; omega; theta; x, y)."""
+    r"""flexwing's state from APW's (body-frame velocity u, v; :math:`\omega`; :math:`\theta`; x,
+    y)."""
     c, s = math.cos(theta), math.sin(theta)
     return [x, y, u * c - v * s, u * s + v * c, theta, omega]
 

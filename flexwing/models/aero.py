@@ -13,34 +13,46 @@ Frames and angles (the wing tumbles in the vertical (x, z) plane, z up)::
     v = v (cos alpha x_hat + sin alpha z_hat),   alpha = atan2(v . z_hat, v . x_hat)
     v_perp = v rotated by +90 deg = (-v_z, v_x)
 
-Forces (per wing of span L and chord W)::
+Forces (per wing of span L and chord W):
 
-    F_D = -(1/2) rho L W c_D(alpha) |v| v                      drag, along -v
-    F_L = -(1/2) rho L W c_L(alpha) |v| v_perp                 translational lift
-    F_R = +rho L Gamma_R v_perp,  Gamma_R = C_R W^2 thetadot / 2  rotational lift
+.. math::
+
+    \mathbf{F}_D &= -\tfrac12 \rho L W c_D(\alpha) \lvert\mathbf{v}\rvert \mathbf{v}
+        \qquad \text{drag, along } -\mathbf{v} \\
+    \mathbf{F}_L &= -\tfrac12 \rho L W c_L(\alpha) \lvert\mathbf{v}\rvert \mathbf{v}_\perp
+        \qquad \text{translational lift} \\
+    \mathbf{F}_R &= +\rho L \Gamma_R \mathbf{v}_\perp, \quad \Gamma_R = C_R W^2 \dot\theta / 2
+        \qquad \text{rotational lift}
 
 The printed rotational lift, ``F_R = -F_R v_perp/|v|``, points along ``-v_perp``: for a wing
 moving towards +x with backspin it would push the wing *down*. Kutta-Joukowski with the
 circulation the spin induces gives lift *up* (the Magnus sense), so flexwing uses the sign
 above. With ``c_L = C_L sin 2 alpha`` the translational lift of a plate pitched nose-up is up.
 
-Torques about the spanwise axis (positive counter-clockwise)::
+Torques about the spanwise axis (positive counter-clockwise):
 
-    T_L = -e W F_L(alpha),     F_L(alpha) = (1/2) rho L W c_L(alpha) v^2 (signed)
-    T_D = mu rho L W^4 thetadot |thetadot|,     I thetaddot = T_L - T_D
+.. math::
+
+    T_L &= -e W F_L(\alpha), \quad F_L(\alpha) = \tfrac12 \rho L W c_L(\alpha) v^2
+        \ \text{(signed)} \\
+    T_D &= \mu \rho L W^4 \dot\theta \lvert\dot\theta\rvert, \quad I \ddot\theta = T_L - T_D
 
 The printed torque ``e W F_L alpha/|alpha|`` leaves the sign rule open. flexwing's rule is the
 physical one: the centre of pressure lies ahead of mid-chord, so the lift torque turns the
-plate broadside to the flow (abs(alpha) grows towards 90 deg) whatever edge leads.
+plate broadside to the flow (:math:`\lvert\alpha\rvert` grows towards 90°) whatever edge leads.
 
-Coefficient curves (``FORMS``), each pi-periodic in alpha and with maxima C_L and C_D:
+Coefficient curves (``FORMS``), each :math:`\pi`-periodic in :math:`\alpha` and with maxima
+:math:`C_L` and :math:`C_D`:
 
-* ``sinusoidal``:  c_L = C_L sin 2a,  c_D = C_D0 cos^2 a + C_D sin^2 a  (the default);
-* ``normal-force``: the force is normal to the plate, c_N = C_D sin a: c_L = (C_D/2) sin 2a
-  (its maximum is tied to C_D/2, not C_L), c_D = C_D0 cos^2 a + C_D sin^2 a;
-* ``early-stall``: lift peaks at 35.3 deg, c_L = C_L sin 2a abs(cos a) / 0.7698, same c_D.
+* ``sinusoidal``:  :math:`c_L = C_L \sin 2a`,  :math:`c_D = C_{D0} \cos^2 a + C_D \sin^2` a  (the
+  default);
+* ``normal-force``: the force is normal to the plate, :math:`c_N = C_D \sin` a:
+  :math:`c_L = (C_D/2) \sin 2a` (its maximum is tied to :math:`C_D/2`, not :math:`C_L`),
+  :math:`c_D = C_{D0} \cos^2 a + C_D \sin^2` a;
+* ``early-stall``: lift peaks at 35.3 deg, :math:`c_L = C_L \sin 2a \lvert \cos a\rvert / 0.7698`,
+  same :math:`c_D`.
 
-C_D0 is the skin-friction floor at zero incidence (``Assumptions.C_D0_from_blasius``).
+:math:`C_{D0}` is the skin-friction floor at zero incidence (``Assumptions.C_D0_from_blasius``).
 """
 
 from __future__ import annotations
@@ -60,16 +72,17 @@ _EARLY_STALL_PEAK = 2 * math.sin(_A_PEAK) * math.cos(_A_PEAK) ** 2
 
 
 def reynolds(V: float, paper: Paper = PAPER) -> float:
-    """Chord Reynolds number V W / nu (infinite in inviscid air, nu = 0)."""
+    r"""Chord Reynolds number :math:`V W / \nu` (infinite in inviscid air, :math:`\nu = 0`)."""
     nu = paper.assumptions.nu
     return math.inf if nu == 0 else V * paper.planform.W / nu
 
 
 def C_D0(paper: Paper = PAPER) -> float:
-    """Drag coefficient at zero incidence: laminar (Blasius) skin friction of both faces,
-    2 x 1.328 / sqrt(Re), at Re = C_D0_speed W / nu (``Assumptions.C_D0_speed``, the paper's
-    V_g held fixed). It depends on W, nu and that speed only, not on g, rho_s or h; it is 0
-    without air (rho = 0), in inviscid air (nu = 0) or when the floor is switched off."""
+    r"""Drag coefficient at zero incidence: laminar (Blasius) skin friction of both faces,
+    :math:`2 \times 1.328 / \sqrt{\mathrm{Re}}`, at :math:`\mathrm{Re} = V W / \nu` with V the speed
+    ``Assumptions.C_D0_speed`` (the paper's :math:`V_g` held fixed). It depends on W, :math:`\nu`
+    and that speed only, not on g, :math:`\rho_s` or h; it is 0 without air :math:`(\rho = 0)`, in
+    inviscid air :math:`(\nu = 0)` or when the floor is switched off."""
     ass = paper.assumptions
     if not ass.C_D0_from_blasius or paper.materials.rho == 0 or ass.nu == 0:
         return 0.0  # no air, or no viscosity: no skin friction
@@ -104,17 +117,19 @@ def _curves(paper: Paper, form: str | None, cd0: float | None, sin, cos):
 
 
 def coefficients(alpha, paper: Paper = PAPER, form: str | None = None, cd0: float | None = None):
-    """(c_L, c_D) at angle(s) of attack ``alpha`` (rad)."""
+    r""":math:`(c_L, c_D)` at angle(s) of attack ``alpha`` (rad)."""
     return _curves(paper, form, cd0, np.sin, np.cos)(alpha)
 
 
 def induced_drag_factor(paper: Paper = PAPER) -> float:
-    """1 / (pi AR) with AR = L / W: the induced drag c_L^2 / (pi AR) of an elliptic wing."""
+    r""":math:`1 / (\pi \mathrm{AR})` with AR = L / W: the induced drag
+    :math:`c_L^2 / (\pi \mathrm{AR})` of an elliptic wing."""
     return paper.planform.W / (math.pi * paper.planform.L)
 
 
 def _with_induced_cut(f, cut: float, paper: Paper):
-    """Wrap ``f`` so that c_D loses ``cut`` of the induced drag c_L^2/(pi AR)."""
+    r"""Wrap ``f`` so that :math:`c_D` loses ``cut`` of the induced drag
+    :math:`c_L^2/(\pi \mathrm{AR})`."""
     if cut == 0.0:
         return f
     validate.real("induced_drag_cut", cut, 0.0, 1.0, hi_open=True,
@@ -142,10 +157,12 @@ class Coefficients(NamedTuple):
     """What the compiled :func:`lift_drag` needs: the form's code and its constants."""
 
     form: int        #: FORM_CODES[form]
-    C_Lf: float      #: amplitude of the lift curve (C_L, or C_D for "normal-force")
+    C_Lf: float      #: amplitude of the lift curve (:math:`C_L`, or :math:`C_D` for "normal-force")
     C_D: float       #: broadside drag coefficient
     C_D0: float      #: drag at zero incidence
-    k_induced: float  #: induced_drag_cut / (pi AR): c_D loses k_induced c_L^2
+    #: ``induced_drag_cut`` :math:`/ (\pi \mathrm{AR})`:
+    #: :math:`c_D` loses ``k_induced`` :math:`c_L^2`
+    k_induced: float
 
 
 def coefficient_constants(paper: Paper = PAPER, form: str | None = None,
@@ -163,8 +180,8 @@ def coefficient_constants(paper: Paper = PAPER, form: str | None = None,
 
 @jit
 def lift_drag(alpha, form, C_Lf, C_D, C_D0, k_induced):
-    """(c_L, c_D) at angle of attack ``alpha`` (rad) for the form of code ``form``: the same
-    curves as :func:`coefficients` (``_LIFT``), written out so that numba can compile them."""
+    r""":math:`(c_L, c_D)` at angle of attack ``alpha`` (rad) for the form of code ``form``: the
+    same curves as :func:`coefficients` (``_LIFT``), written out so that numba can compile them."""
     s_, c_ = math.sin(alpha), math.cos(alpha)
     if form == 0:  # sinusoidal
         shape = 2 * s_ * c_

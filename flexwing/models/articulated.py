@@ -1,8 +1,8 @@
 r"""Articulated blade-element models of the spanwise non-uniform wings (supplement,
 "Spanwise non-uniform wings: blade-element models").
 
-Two geometries share this module (ASCII: back view, gamma > 0 lifts the moving panes towards
-the wing's normal z_hat)::
+Two geometries share this module (ASCII: back view, :math:`\gamma > 0` lifts the moving panes
+towards the wing's normal :math:`\hat z`)::
 
     flexible tips: three panes                 flexible middle: two panes
             gamma /                     \\ gamma      gamma \\     / gamma
@@ -17,32 +17,44 @@ each see their own relative wind. Rotational lift and the dissipative torque are
 whole wing. The panes' inertia does not feed back into the body equations (the paper's model).
 
 Blade elements. A section of a moving pane at distance s from its hinge moves, relative to the
-air, with (derived in :mod:`flexwing.derive.panes`)::
+air, with (derived in :mod:`flexwing.derive.panes`)
 
-    u_x = v . x_hat - thetadot s sin(gamma)          along the chord
-    u_n = (v . z_hat) cos(gamma) + s gammadot        along the pane's normal n_hat
+.. math::
 
-and feels, per unit span, drag and lift as in :mod:`flexwing.models.aero` with alpha_r =
-atan2(u_n, u_x)::
+    u_x &= \mathbf{v} \cdot \hat x - \dot\theta s \sin\gamma \qquad \text{along the chord} \\
+    u_n &= (\mathbf{v} \cdot \hat z) \cos\gamma + s \dot\gamma
+        \qquad \text{along the pane's normal } \hat n
 
-    f = -(1/2) rho W |u| [c_D(alpha_r) (u_x, u_n) + c_L(alpha_r) (-u_n, u_x)]   in (x_hat, n_hat)
-    torque density about the tumbling axis: -e W (1/2) rho W c_L(alpha_r) |u|^2
+and feels, per unit span, drag and lift as in :mod:`flexwing.models.aero` with :math:`\alpha_r` =
+:math:`\operatorname{atan2}(u_n, u_x)`:
 
-The panes' forces along n_hat contribute cos(gamma) of themselves to the body's z_hat force; their
-spanwise parts cancel between the two mirror-image panes. Integrals over s use Gauss-Legendre
-quadrature with ``n_quad`` nodes per moving pane (default 8; the tests show convergence); the
-middle pane of the tip-flexible wing sees a uniform wind and is integrated exactly.
+.. math::
+
+    \mathbf{f} &= -\tfrac12 \rho W \lvert u\rvert \left[c_D(\alpha_r) (u_x, u_n)
+        + c_L(\alpha_r) (-u_n, u_x)\right] \quad \text{in } (\hat x, \hat n) \\
+    \tau &= -e W \tfrac12 \rho W c_L(\alpha_r) \lvert u\rvert^2
+        \quad \text{(torque density about the tumbling axis)}
+
+The panes' forces along :math:`\hat n` contribute :math:`\cos(\gamma)` of themselves to the body's
+:math:`\hat z` force; their spanwise parts cancel between the two mirror-image panes. Integrals over
+s use Gauss-Legendre quadrature with ``n_quad`` nodes per moving pane (default 8; the tests show
+convergence); the middle pane of the tip-flexible wing sees a uniform wind and is integrated
+exactly.
 
 Hinge equation. The paper's model is the supplement's printed equation, term for term
-(``HINGE_TERMS["printed"]``, the default)::
+(``HINGE_TERMS["printed"]``, the default):
 
-    I_x gammaddot = integral s f_n ds + M_inertia + M_centrif - K gamma - k_s gammadot
-    printed:  M_inertia = -S (g cos(theta) + a . e_z),   M_centrif = C thetadot^2 sin(gamma)
+.. math::
 
-with S = integral s dm, a the lab acceleration of the wing's centre and C the printed mass
-factor (I_x for the tips; rho_s h_f W L^3 [lambda(5 lambda - 3) + 1]/24 for the flexible
-middle). flexwing's other readings are the named variants of ``HINGE_TERMS`` (each entry says
-what departs from the print and why); the mechanics-consistent model is
+    I_x \ddot\gamma &= \int s f_n \, ds + M_\text{inertia} + M_\text{centrif} - K \gamma
+        - k_s \dot\gamma, \\
+    M_\text{inertia} &= -S (g \cos\theta + \mathbf{a} \cdot \mathbf{e}_z), \quad
+    M_\text{centrif} = C \dot\theta^2 \sin\gamma \quad \text{(printed)}
+
+with :math:`S = \int s \, dm`, a the lab acceleration of the wing's centre and C the printed mass
+factor (:math:`I_x` for the tips; :math:`\rho_s h_f W L^3 [\lambda(5 \lambda - 3) + 1]/24` for the
+flexible middle). flexwing's other readings are the named variants of ``HINGE_TERMS`` (each entry
+says what departs from the print and why); the mechanics-consistent model is
 :mod:`flexwing.models.coupled`.
 
 State ``y`` (SI)::
@@ -71,9 +83,10 @@ from flexwing.paper.designs import SPANWISE, Wing, check_positive, flexible_tips
 
 STATE = rigid.STATE + ("gamma", "gammadot")
 N_QUAD = 8
-#: Absolute tolerances per state. A stiff hinge (short flexible part) rings at up to ~10^4
-#: rad/s with micro-radian amplitude; resolving it to 1e-10 rad costs seconds and changes the
-#: range by less than 1e-3 mm (tests/test_articulated.py), so gamma is resolved to 1e-7 rad.
+#: Absolute tolerances per state. A stiff hinge (short flexible part) rings at up to
+#: :math:`\sim10^4` rad/s with micro-radian amplitude; resolving it to 1e-10 rad costs seconds and
+#: changes the range by less than 1e-3 mm (tests/test_articulated.py), so :math:`\gamma` is resolved
+#: to 1e-7 rad.
 ATOL = rigid.ATOL + (1e-7, 1e-4)
 #: The articulated model's hinge terms, by name: "printed" is the paper's model, the others are
 #: flexwing's readings. Each entry states what departs from the print and why.
@@ -122,16 +135,17 @@ class Params(NamedTuple):
 
     m: float          #: mass of the whole wing
     I: float          #: its moment of inertia about the spanwise axis
-    kf: float         #: rho W / 2, force factor per unit span
-    kR: float         #: rho L C_R W^2 / 2, rotational lift factor of the whole wing
+    kf: float         #: :math:`\rho W / 2`, force factor per unit span
+    kR: float         #: :math:`\rho L C_R W^2 / 2`, rotational lift factor of the whole wing
     kt: float         #: e W, lift-torque arm
-    kD: float         #: mu rho L W^4, dissipative-torque factor of the whole wing
+    kD: float         #: :math:`\mu \rho L W^4`, dissipative-torque factor of the whole wing
     g: float          #: gravity
     form: int         #: coefficient form, ``aero.FORM_CODES`` (for ``aero.lift_drag``)
     C_Lf: float       #: amplitude of the lift curve
     C_D: float        #: broadside drag coefficient
     C_D0: float       #: drag coefficient at zero incidence
-    k_induced: float  #: c_D loses k_induced c_L^2 (induced-drag cut; 0 in the paper's model)
+    #: :math:`c_D` loses ``k_induced`` :math:`c_L^2` (induced-drag cut; 0 in the paper's model)
+    k_induced: float
     L_mid: float      #: length of the middle pane (uniform wind; 0 for the flexible middle)
     s_k: np.ndarray   #: Gauss-Legendre nodes along one moving pane, distance from its hinge
     w_k: np.ndarray   #: their weights
@@ -140,8 +154,11 @@ class Params(NamedTuple):
     K: float          #: hinge stiffness
     k_s: float        #: hinge damping
     C_c: float        #: coefficient of the centrifugal hinge moment (HINGE_TERMS)
-    cos_hinge: bool   #: M_inertia and M_centrif carry cos(gamma) (derived), or not (printed)
-    a_normal: bool    #: acceleration along the body normal z_hat, or the lab vertical e_z
+    #: :math:`M_\text{inertia}` and :math:`M_\text{centrif}` carry :math:`\cos\gamma` (derived),
+    #: or not (printed)
+    cos_hinge: bool
+    #: acceleration along the body normal :math:`\hat z`, or the lab vertical :math:`e_z`
+    a_normal: bool
 
 
 @functools.cache
@@ -155,14 +172,14 @@ def _gauss_legendre(n: int):
 def params(wing: Wing, paper: Paper | None = None, form: str | None = None, *,
            n_quad: int = N_QUAD, stiffness_factor: float = 1.0, hinge_terms: str = PAPER_MODEL,
            I: float | None = None, induced_drag_cut: float = 0.0) -> Params:
-    """Parameters of :func:`rhs` for a spanwise design.
+    r"""Parameters of :func:`rhs` for a spanwise design.
 
     ``stiffness_factor`` multiplies the hinge stiffness K (for the rigid-limit checks).
     ``I`` overrides the wing's tumbling inertia (a chordwise layout of the rigid part).
-    ``induced_drag_cut`` removes that fraction of the induced drag c_L^2/(pi AR) from every
-    section's c_D (the tip-flutter extension of the wind-tunnel chapter; 0 is the paper's model).
-    ``hinge_terms`` names the hinge terms (``HINGE_TERMS``): "printed", the paper's model (the
-    default), or one of flexwing's variants.
+    ``induced_drag_cut`` removes that fraction of the induced drag :math:`c_L^2/(\pi \mathrm{AR})`
+    from every section's :math:`c_D` (the tip-flutter extension of the wind-tunnel chapter; 0 is the
+    paper's model). ``hinge_terms`` names the hinge terms (``HINGE_TERMS``): "printed", the paper's
+    model (the default), or one of flexwing's variants.
     """
     if hinge_terms not in HINGE_TERMS:
         raise ValueError(f"hinge_terms = {hinge_terms!r}; the allowed values are "
@@ -285,7 +302,8 @@ def initial_state(paper: Paper):
 
 
 def pane_shape(wing: Wing, gamma: float):
-    """Back-view outline of the wing in its own frame: (y, zeta) points along the span (m)."""
+    r"""Back-view outline of the wing in its own frame: :math:`(y, \zeta)` points along the span
+    (m)."""
     if wing.family == "flexible_tips":
         y0, span = wing.L_r / 2, wing.L_f / 2
     else:

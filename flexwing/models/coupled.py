@@ -3,20 +3,24 @@ r"""The fully coupled articulated wing (flexwing's extension beyond the paper).
 The equations of motion are derived in :mod:`flexwing.derive.multibody` with Kane's method: the
 reference body (the rigid middle for flexible tips; the massless hinge line for a flexible
 base) and two mirror-image panes with their real mass distributions; generalized coordinates
-x, z (of the reference point O), theta, gamma. In the paper's articulated model
+x, z (of the reference point O), :math:`\theta`, :math:`\gamma`. In the paper's articulated model
 (:mod:`flexwing.models.articulated`) the wing moves as one rigid plate; here the mass matrix
-carries I(gamma) = I_0 + 2 I_x sin^2(gamma), the centre-of-mass shift 2 S sin(gamma) z_hat and
-every Coriolis and centrifugal coupling, so the panes' inertia acts back on the body::
+carries :math:`I(\gamma) = I_0 + 2 I_x \sin^2(\gamma)`, the centre-of-mass shift
+:math:`2 S \sin(\gamma) \hat z` and every Coriolis and centrifugal coupling, so the panes' inertia
+acts back on the body:
 
-    M(theta, gamma) [v_x', v_z', thetaddot, gammaddot] = F(q, u) + Q_aero
+.. math::
+
+    M(\theta, \gamma) \, [\dot v_x, \dot v_z, \ddot\theta, \ddot\gamma]^T = F(q, u) + Q_\text{aero}
 
 The aerodynamic loads are today's (:mod:`flexwing.models.articulated`): blade elements at the
-Gauss nodes of each moving pane, each with its own relative wind (u_x, u_n) and the force
-density f = -(1/2) rho W abs(u) [c_D (u_x, u_n) + c_L (-u_n, u_x)] in (x_hat, n_hat), entering
-through the element's partial velocities; the lift-torque density -e W (1/2) rho W c_L u^2
-as a couple about the tumbling axis; the middle pane's uniform wind integrated exactly;
-rotational lift kR thetadot v_perp at O (v the velocity of O) and the dissipative torque
--kD thetadot abs(thetadot) on the reference body, as today.
+Gauss nodes of each moving pane, each with its own relative wind :math:`(u_x, u_n)` and the force
+density :math:`f = -(1/2) \rho W \lvert u\rvert [c_D (u_x, u_n) + c_L (-u_n, u_x)]` in
+:math:`(\hat x, \hat n)`, entering through the element's partial velocities; the lift-torque density
+:math:`-e W (1/2) \rho W c_L u^2` as a couple about the tumbling axis; the middle pane's uniform
+wind integrated exactly; rotational lift kR :math:`\dot\theta v_\perp` at O (v the velocity
+of O) and the dissipative torque
+-kD :math:`\dot\theta \lvert \dot\theta\rvert` on the reference body, as today.
 
 Two open choices of this model, each named once below and stated in ``book/coupled.md``:
 
@@ -25,8 +29,8 @@ Two open choices of this model, each named once below and stated in ``book/coupl
   velocity of G, or distributed over the blade elements, each with its own velocity. The
   whole-wing couples (the dissipative torque, the lift-torque density) act about the tumbling
   axis, so their generalized forces are the same on whichever body they act: a couple about
-  -N.y has no component along the hinge axis B.x, the panes' partial angular velocity for
-  gammadot. Only the rotational lift, a force, depends on its point.
+  -``N.y`` has no component along the hinge axis ``B.x``, the panes' partial angular velocity for
+  :math:`\dot\gamma`. Only the rotational lift, a force, depends on its point.
 * :data:`ADDED_MASS`, air added mass on the moving panes (``added_mass``, off by default):
   the 2-D strip estimate :func:`strip_added_mass`, applied to the panes' motion relative to
   the body (the hinge coordinate); the body's own added mass is left to the paper's fitted
@@ -73,11 +77,12 @@ _GENERATED_NOW = hashlib.sha256(Path(gen.__file__).read_bytes()).hexdigest()[:12
 _caller_jit = jit if _GENERATED_NOW == GENERATED_SHA else numba.njit
 
 
-#: Where the whole-wing rotational lift kR thetadot v_perp acts (``params(load_point=...)``):
-#: "O", the reference point with its velocity (the paper's model applies it to the whole wing,
-#: which has no other point); "G", the centre of mass, O + (2 S sin(gamma)/m) z_hat, with the
-#: velocity of G; "elements", per unit span (kR / L) thetadot u_perp at every blade element
-#: with the element's own velocity (the middle pane's share at O). Codes as stored in Params.
+#: Where the whole-wing rotational lift kR :math:`\dot\theta v_\perp` acts
+#: (``params(load_point=...)``): "O", the reference point with its velocity (the paper's model
+#: applies it to the whole wing, which has no other point); "G", the centre of mass,
+#: :math:`O + (2 S \sin(\gamma)/m) \hat z`, with the velocity of G; "elements", per unit span (kR /
+#: L) :math:`\dot\theta u_\perp` at every blade element with the element's own velocity (the
+#: middle pane's share at O). Codes as stored in Params.
 LOAD_POINTS = {"O": 0, "G": 1, "elements": 2}
 #: The default load point: the paper's whole-wing load where flexwing's coupled model first
 #: put it (the sensitivity study is ``studies.coupled.load_sensitivity``).
@@ -87,9 +92,9 @@ ADDED_MASS = False
 
 
 def strip_added_mass(paper: Paper) -> float:
-    """Added mass per unit area (kg/m^2) of a flat strip of chord W moving normal to itself,
-    the 2-D potential-flow value rho pi (W/2)^2 per unit span (the plate's added mass in
-    normal motion, as in the Andersen-Pesavento-Wang model) divided by W: rho pi W / 4. At
+    r"""Added mass per unit area (kg/m²) of a flat strip of chord W moving normal to itself,
+    the 2-D potential-flow value :math:`\rho \pi (W/2)^2` per unit span (the plate's added mass in
+    normal motion, as in the Andersen-Pesavento-Wang model) divided by W: :math:`\rho \pi W / 4`. At
     the paper's numbers it is about half the areal mass of one sheet (a test checks)."""
     return paper.materials.rho * math.pi * paper.planform.W / 4
 
@@ -129,7 +134,7 @@ class Params(NamedTuple):
 
     @property
     def I(self) -> float:  # noqa: E743 - the paper's symbol
-        """Tumbling inertia of the flat wing, I_0 = J_0 + 2 J_p."""
+        r"""Tumbling inertia of the flat wing, :math:`I_0 = J_0 + 2 J_p`."""
         return self.J_0 + 2 * self.J_p
 
 
@@ -199,8 +204,8 @@ _body_loads = jit(gen.body_loads)
 
 @jit
 def _solve4(M00, M01, M02, M03, M11, M12, M13, M22, M23, M33, b0, b1, b2, b3):
-    """Solve the symmetric positive-definite system M a = b, M given by its upper triangle
-    (Cholesky M = L L^T, unrolled on scalars: no arrays allocated per call)."""
+    r"""Solve the symmetric positive-definite system M a = b, M given by its upper triangle
+    (Cholesky :math:`M = L L^T`, unrolled on scalars: no arrays allocated per call)."""
     l00 = math.sqrt(M00)
     l10, l20, l30 = M01 / l00, M02 / l00, M03 / l00
     l11 = math.sqrt(M11 - l10 * l10)
@@ -222,7 +227,7 @@ def _solve4(M00, M01, M02, M03, M11, M12, M13, M22, M23, M33, b0, b1, b2, b3):
 
 @_caller_jit
 def generalized_force(y, p):
-    """(Q_x, Q_z, Q_theta, Q_gamma): the load-free forcing F plus every aerodynamic load
+    r""":math:`(Q_x, Q_z, Q_\theta, Q_\gamma)`: the load-free forcing F plus every aerodynamic load
     through its partial velocities, at state ``y``."""
     vx, vz, th, om, ga, gd = y[2], y[3], y[4], y[5], y[6], y[7]
     Q0, Q1, Q2, Q3 = _forcing(th, ga, vx, vz, om, gd, p.m_0, p.J_0, p.m_p, p.S, p.I_x, p.J_p,
@@ -386,10 +391,10 @@ def energy(Y, p: Params):
 
 
 def angular_momentum(Y, p: Params):
-    """Angular momentum about the centre of mass, counter-clockwise (kg m^2/s), per row."""
+    r"""Angular momentum about the centre of mass, counter-clockwise (kg m²/s), per row."""
     return _diagnostic("H_G", Y, p)
 
 
 def centre_of_mass(Y, p: Params):
-    """(x_G, z_G) of each state row (m)."""
+    r""":math:`(x_G, z_G)` of each state row (m)."""
     return _diagnostic("com", Y, p)

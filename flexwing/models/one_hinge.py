@@ -5,13 +5,16 @@ damping parameters")::
            |          \                the clamp with a torsional spring K = 4 E J / L_hat and a
            |           o tip           damper k_s; tip deflection zeta = L_hat sin(gamma)
 
-    I_x gammaddot + k_s gammadot + K gamma = 0,     I_x = sigma_f W L_hat^3 / 3
+.. math::
 
-released at rest from a tip deflection zeta_0. Gravity and air are left out, as in the paper's
-fit of k_s ("all dissipation sources other than aerodynamic" are lumped into k_s).
+    I_x \ddot\gamma + k_s \dot\gamma + K \gamma = 0, \qquad I_x = \sigma_f W \hat L^3 / 3
+
+released at rest from a tip deflection :math:`\zeta_0`. Gravity and air are left out, as in the
+paper's fit of :math:`k_s` ("all dissipation sources other than aerodynamic" are lumped into
+:math:`k_s`).
 
 State ``y = [gamma, gammadot]``; parameters :class:`Params` ``(I_x, K, k_s)``, built by
-:func:`params` for a one-sheet part of length L_hat. ``rhs`` is compiled by numba;
+:func:`params` for a one-sheet part of length :math:`\hat L`. ``rhs`` is compiled by numba;
 ``compiled.reference(rhs)`` is the same source as plain Python.
 """
 
@@ -33,7 +36,7 @@ class Params(NamedTuple):
     """Parameters of :func:`rhs` (SI)."""
 
     I_x: float  #: moment of inertia of the pane about the clamp
-    K: float    #: hinge stiffness 4 E J / L_hat
+    K: float    #: hinge stiffness :math:`4 E J / \hat L`
     k_s: float  #: hinge damping
 
 
@@ -68,11 +71,12 @@ register(rhs, rows=rhs_rows, jacobian=rhs_jacobian)
 
 def params(L_hat: float, *, rho_s: float | None = None, paper: Paper = PAPER,
            added_mass: bool = False) -> Params:
-    """(I_x, K, k_s) of a one-sheet part of length L_hat (m): I_x = rho_s h_f W L_hat^3 / 3,
-    K = 4 E J / L_hat with J = W h_f^3 / 12, k_s = (k_s per length) L_hat.
+    r""":math:`(I_x, K, k_s)` of a one-sheet part of length :math:`\hat L` (m):
+    :math:`I_x = \rho_s h_f W \hat L^3 / 3`, :math:`K = 4 E J / \hat L` with
+    :math:`J = W h_f^3 / 12`, :math:`k_s = k_s' \hat L` (:math:`k_s'` the damping per length).
 
-    ``added_mass=True`` adds the air's added inertia of the moving sheet, m_a W L_hat^3 / 3
-    with m_a the strip estimate of :func:`flexwing.models.coupled.strip_added_mass` (the
+    ``added_mass=True`` adds the air's added inertia of the moving sheet, :math:`m_a W \hat L^3 / 3`
+    with :math:`m_a` the strip estimate of :func:`flexwing.models.coupled.strip_added_mass` (the
     coupled model's option, named there once): the pane "with air added mass" of the
     stiffness and tunnel chapters. The default is the paper's one-hinge model, in vacuo."""
     mat, W = paper.materials, paper.planform.W
@@ -96,10 +100,10 @@ def example_params() -> Params:
 
 
 def natural_frequency(p) -> float:
-    """Undamped natural frequency sqrt(K / I_x) (rad/s)."""
+    r"""Undamped natural frequency :math:`\sqrt{K / I_x}` (rad/s)."""
     return math.sqrt(p.K / p.I_x)
 
 
 def damping_ratio(p) -> float:
-    """zeta = k_s / (2 sqrt(K I_x))."""
+    r""":math:`\zeta = k_s / (2 \sqrt{K I_x})`."""
     return p.k_s / (2 * math.sqrt(p.K * p.I_x))

@@ -1,10 +1,12 @@
 r"""Rigid plate tumbling in the vertical plane (supplement, "Control wing: quasi-steady force
 model"). Conventions, forces and torques are drawn in :mod:`flexwing.models.aero`.
 
-Balance laws (no added mass, as in the paper)::
+Balance laws (no added mass, as in the paper):
 
-    m dv/dt        = m g + F_L + F_R + F_D
-    I d2theta/dt2  = T_L - T_D
+.. math::
+
+    m \frac{d\mathbf{v}}{dt} = m \mathbf{g} + \mathbf{F}_L + \mathbf{F}_R + \mathbf{F}_D,
+    \qquad I \ddot\theta = T_L - T_D
 
 State ``y`` (SI)::
 
@@ -41,16 +43,19 @@ class Params(NamedTuple):
 
     m: float          #: mass
     I: float          #: moment of inertia about the spanwise axis
-    kF: float         #: rho L W / 2, translational force factor
-    kR: float         #: rho L C_R W^2 / 2, rotational lift factor: F_R = kR thetadot v_perp
+    kF: float         #: :math:`\rho L W / 2`, translational force factor
+    #: :math:`\rho L C_R W^2 / 2`, rotational lift factor:
+    #: :math:`F_R = k_R \dot\theta v_\perp`
+    kR: float
     kT: float         #: e W, lift-torque arm
-    kD: float         #: mu rho L W^4, dissipative-torque factor
+    kD: float         #: :math:`\mu \rho L W^4`, dissipative-torque factor
     g: float          #: gravity
     form: int         #: coefficient form, ``aero.FORM_CODES`` (for ``aero.lift_drag``)
     C_Lf: float       #: amplitude of the lift curve
     C_D: float        #: broadside drag coefficient
     C_D0: float       #: drag coefficient at zero incidence
-    k_induced: float  #: c_D loses k_induced c_L^2 (induced-drag cut; 0 in the paper's model)
+    #: :math:`c_D` loses ``k_induced`` :math:`c_L^2` (induced-drag cut; 0 in the paper's model)
+    k_induced: float
 
 
 def params(wing: Wing, paper: Paper | None = None, form: str | None = None,
@@ -115,5 +120,5 @@ def example_params() -> Params:
 
 
 def initial_state(paper: Paper = PAPER):
-    """Released at rest, edge-on: theta(0) = -90 deg + epsilon."""
+    r"""Released at rest, edge-on: :math:`\theta(0) = -90^\circ + \epsilon`."""
     return [0.0, 0.0, 0.0, 0.0, paper.release.theta0, 0.0]

@@ -1,17 +1,20 @@
 r"""Wing stiffness: cantilever beam theory, its inverse, and the one-hinge model.
 
-Beam theory (Euler-Bernoulli cantilever, first mode; the stiffness section)::
+Beam theory (Euler-Bernoulli cantilever, first mode; the stiffness section):
 
-    f_n = (beta_1^2 / 2 pi) sqrt(E J / (rho_s A L_hat^4)),   beta_1 = 1.8751 (cos x cosh x = -1)
-    J = W h_f^3 / 12,  A = h_f W   (one sheet bends)
+.. math::
 
-The paper prints A = h W and the density as rho (the air's symbol); flexwing uses the bending
-sheet's own section and density, and registers both differences.
+    f_n &= \frac{\beta_1^2}{2\pi} \sqrt{\frac{E J}{\rho_s A \hat L^4}}, \quad \beta_1 = 1.8751
+        \ (\cos x \cosh x = -1) \\
+    J &= W h_f^3 / 12, \quad A = h_f W \quad \text{(one sheet bends)}
 
-One-hinge model (:mod:`flexwing.models.one_hinge`): I_x = sigma W L_hat^3 / 3 and
-K = 4 E J / L_hat give omega_h^2 = 12 E J / (sigma W L_hat^4), so that
+The paper prints A = h W and the density as :math:`\rho` (the air's symbol); flexwing uses the
+bending sheet's own section and density, and registers both differences.
 
-    f_hinge / f_beam = sqrt(12) / beta_1^2 = 0.98525...
+One-hinge model (:mod:`flexwing.models.one_hinge`): :math:`I_x = \sigma W \hat L^3 / 3` and
+:math:`K = 4 E J / \hat L` give :math:`\omega_h^2 = 12 E J / (\sigma W \hat L^4)`, so that
+
+    f_hinge :math:`/ f_{\text{beam}} = \sqrt{12} / \beta_1^2 = 0.98525`...
 
 whatever the wing: the hinge model rings 1.5 % below the beam. That is the bound the tests
 hold the simulated frequency to.
@@ -33,7 +36,8 @@ from flexwing.paper.designs import Wing, check_positive
 
 def beam_frequency(L_hat: float, *, E: float | None = None, rho_s: float | None = None,
                    paper: Paper = PAPER) -> float:
-    """First natural frequency f_n (Hz) of a one-sheet cantilever of length L_hat (m)."""
+    r"""First natural frequency :math:`f_n` (Hz) of a one-sheet cantilever of length :math:`\hat L`
+    (m)."""
     mat, W = paper.materials, paper.planform.W
     E = mat.E if E is None else check_positive("E", E)
     rho_s = mat.rho_s if rho_s is None else check_positive("rho_s", rho_s)
@@ -45,8 +49,8 @@ def beam_frequency(L_hat: float, *, E: float | None = None, rho_s: float | None 
 
 def modulus_from_frequency(f_n: float, L_hat: float, *, rho_s: float | None = None,
                            paper: Paper = PAPER) -> float:
-    """Young's modulus E (Pa) that gives the measured first frequency f_n (Hz): the inverse of
-    :func:`beam_frequency`."""
+    r"""Young's modulus E (Pa) that gives the measured first frequency :math:`f_n` (Hz): the inverse
+    of :func:`beam_frequency`."""
     mat, W = paper.materials, paper.planform.W
     f_n, L_hat = check_positive("f_n", f_n), check_positive("L_hat", L_hat)
     rho_s = mat.rho_s if rho_s is None else check_positive("rho_s", rho_s)
@@ -66,7 +70,7 @@ def hinge_frequency(L_hat: float, **kw) -> float:
 
 def relax(L_hat: float, zeta0: float = 15e-3, *, t_end: float = 0.5, n: int = 4001,
           rho_s: float | None = None, paper: Paper = PAPER):
-    """Tip deflection zeta(t) (m) of the one-hinge model released from rest at zeta0."""
+    r"""Tip deflection :math:`\zeta(t)` (m) of the one-hinge model released from rest at zeta0."""
 
     L_hat = check_positive("L_hat", L_hat)
     zeta0 = check_positive("zeta0", zeta0)
@@ -119,8 +123,8 @@ def part_table(wings) -> list[dict]:
 
 
 def pane_length(wing: Wing) -> float:
-    """Length (m) of one moving pane from its hinge: L_f/2 for tips, L/2 for a flexible base
-    (the half-wing about midspan), as in the articulated and coupled models."""
+    r"""Length (m) of one moving pane from its hinge: :math:`L_f/2` for tips, L/2 for a flexible
+    base (the half-wing about midspan), as in the articulated and coupled models."""
     if not isinstance(wing, Wing) or wing.L_hat <= 0:
         raise ValueError(f"wing = {wing!r} has no hinge; the allowed designs are spanwise wings "
                          "with L_r/L in (0, 1)")
@@ -128,8 +132,8 @@ def pane_length(wing: Wing) -> float:
 
 
 def added_inertia(wing: Wing) -> float:
-    """The air's added inertia of one moving pane about its hinge (kg m^2), m_a W l^3 / 3 with
-    l = :func:`pane_length` and m_a the strip estimate
+    r"""The air's added inertia of one moving pane about its hinge (kg m²), :math:`m_a W l^3 / 3`
+    with l = :func:`pane_length` and :math:`m_a` the strip estimate
     (:func:`flexwing.models.coupled.strip_added_mass`): the coupled model's ``added_mass``
     option, per pane."""
     from flexwing.models.coupled import strip_added_mass
@@ -138,9 +142,9 @@ def added_inertia(wing: Wing) -> float:
 
 
 def air_effect(wing: Wing) -> dict:
-    """How the air's added mass changes a wing's hinge as flown: {"in vacuo": flight_hinge,
+    r"""How the air's added mass changes a wing's hinge as flown: {"in vacuo": flight_hinge,
     "with air added mass": flight_hinge(added_mass=True), "frequency ratio", "added / pane
-    inertia"}. Frequency and damping ratio both scale as sqrt(I_x / (I_x + I_a))."""
+    inertia"}. Frequency and damping ratio both scale as :math:`\sqrt{I_x / (I_x + I_a)}`."""
     vac, air = flight_hinge(wing), flight_hinge(wing, added_mass=True)
     return {"in vacuo": vac, "with air added mass": air,
             "frequency ratio": air["f_hinge (Hz)"] / vac["f_hinge (Hz)"],
@@ -148,16 +152,17 @@ def air_effect(wing: Wing) -> dict:
 
 
 def flight_hinge(wing: Wing, added_mass: bool = False) -> dict:
-    """Frequency and damping ratio of a wing's hinge *as flown* in the articulated model.
+    r"""Frequency and damping ratio of a wing's hinge *as flown* in the articulated model.
 
-    The stiffness section's one-hinge model clamps one sheet of length L_hat and lets it ring
-    alone; that is what :func:`part_table`'s ``f_hinge`` and ``damping ratio`` describe, and for
-    a lone sheet zeta = k_s / (2 sqrt(K I_x)) does not depend on L_hat. In flight the pane of a
-    flexible base carries its rigid outer part (``Wing.I_x``, the half-wing about midspan), so
-    its I_x is larger, its frequency lower and its damping ratio smaller; the tips' pane is the
-    lone sheet, at the flight's sheet density (``Wing.rho_eff``, the measured mass).
-    Returns {"f_hinge (Hz)", "damping ratio"} of (I_x, K, k_s) = (wing.I_x, wing.K, wing.k_s);
-    ``added_mass=True`` adds the pane's air added inertia (:func:`added_inertia`) to I_x.
+    The stiffness section's one-hinge model clamps one sheet of length :math:`\hat L` and lets it
+    ring alone; that is what :func:`part_table`'s ``f_hinge`` and ``damping ratio`` describe, and
+    for a lone sheet :math:`\zeta = k_s / (2 \sqrt{K I_x})` does not depend on :math:`\hat L`. In
+    flight the pane of a flexible base carries its rigid outer part (``Wing.I_x``, the half-wing
+    about midspan), so its :math:`I_x` is larger, its frequency lower and its damping ratio smaller;
+    the tips' pane is the lone sheet, at the flight's sheet density (``Wing.rho_eff``, the measured
+    mass). Returns {"f_hinge (Hz)", "damping ratio"} of :math:`(I_x, K, k_s)` = (``wing.I_x``,
+    ``wing.K``, ``wing.k_s``); ``added_mass=True`` adds the pane's air added inertia
+    (:func:`added_inertia`) to :math:`I_x`.
     """
     if not isinstance(wing, Wing) or wing.L_hat <= 0:
         raise ValueError(f"wing = {wing!r} has no hinge; the allowed designs are spanwise wings "

@@ -103,8 +103,8 @@ def glide_intercept(df: pd.DataFrame, beta_deg: float, n_last: int = 6) -> float
 
 @functools.cache
 def control_summary(variant: str = "added_mass") -> dict:
-    """Terminal beta (deg), V (m/s), Omega (rad/s), St, transient (s), glide intercept (m)
-    and drift direction of the control wing under ``variant``."""
+    r"""Terminal :math:`\beta` (deg), V (m/s), :math:`\Omega` (rad/s), St, transient (s), glide
+    intercept (m) and drift direction of the control wing under ``variant``."""
     f = control_long_flight(variant)
     w = f.wing
     ht = metrics.half_turns(f.df)
@@ -131,17 +131,18 @@ def control_table() -> pd.DataFrame:
 
 # ------------------------------------------------------ the refit without double counting
 #: The added-mass model refitted (issue #24, item 3): the paper's force laws on the plate with
-#: the air's added mass (2-D strip theory, k_n = k_t = k_r = 1), without the paper's separate
-#: centre-of-pressure torque (e = 0), its four other coefficients calibrated to the control's
-#: measurements exactly as the paper's model is (:func:`flexwing.studies.calibration.calibrate`:
-#: same data, priors, emulator, sampler and seeds). Why this and not APW's force set: the
-#: lift torque -e W F_L and the Munk moment (m_t - m_n) u w are two accounts of one physics,
-#: the moment of the lift about mid-chord (for a thin plate in steady potential flow the Munk
-#: moment is exactly the lift acting at the quarter chord), so keeping both counts it twice;
-#: dropping e keeps every other law of the paper, so that the refit differs from the paper's
-#: calibrated model by added mass alone, and the comparison stays inside one coefficient family
-#: with the same priors. APW's forms were fitted to cards at Re ~ 10^3 and, with their own
-#: values, do not make the control tumble at all (``control_summary("apw_forces")``).
+#: the air's added mass (2-D strip theory, :math:`k_n = k_t = k_r = 1`), without the paper's
+#: separate centre-of-pressure torque (e = 0), its four other coefficients calibrated to the
+#: control's measurements exactly as the paper's model is
+#: (:func:`flexwing.studies.calibration.calibrate`: same data, priors, emulator, sampler and seeds).
+#: Why this and not APW's force set: the lift torque :math:`-e W F_L` and the Munk moment
+#: :math:`(m_t - m_n) u w` are two accounts of one physics, the moment of the lift about mid-chord
+#: (for a thin plate in steady potential flow the Munk moment is exactly the lift acting at the
+#: quarter chord), so keeping both counts it twice; dropping e keeps every other law of the paper,
+#: so that the refit differs from the paper's calibrated model by added mass alone, and the
+#: comparison stays inside one coefficient family with the same priors. APW's forms were fitted to
+#: cards at :math:`\mathrm{Re} \sim 10^3` and, with their own values, do not make the control tumble
+#: at all (``control_summary("apw_forces")``).
 REFIT = calibration.Model(
     "added mass without the centre-of-pressure torque", "added_mass",
     ("C_L", "C_R", "C_D", "mu"), fixed=(("e", 0.0),),
@@ -199,11 +200,11 @@ def _fits_per_draw(df: pd.DataFrame) -> pd.DataFrame:
 
 
 def out_of_sample(model: str = "refit") -> pd.DataFrame:
-    """Per flown draw of the refit (``model="refit"``) or of the paper's calibrated model
-    (``"rigid"``, :func:`flexwing.studies.bands.flights`): the fit tau = max(tau_0, k I*) to
-    its chordwise transients (tau_0, slope k), the control's range from the draw's H (and H)
-    and its transient, the number of band-grid designs that tumble (of ``N_BAND_DESIGNS``),
-    and the draw's weight."""
+    r"""Per flown draw of the refit (``model="refit"``) or of the paper's calibrated model
+    (``"rigid"``, :func:`flexwing.studies.bands.flights`): the fit :math:`\tau` =
+    max(:math:`\tau_0`, k I*) to its chordwise transients (:math:`\tau_0`, slope k), the control's
+    range from the draw's H (and H) and its transient, the number of band-grid designs that tumble
+    (of ``N_BAND_DESIGNS``), and the draw's weight."""
     validate.choice("model", model, ("refit", "rigid"))
     fl = refit_flights() if model == "refit" else bands.flights("chordwise")
     out = _fits_per_draw(fl)
@@ -218,9 +219,9 @@ OOS_MODELS = {"paper's model, calibrated": "rigid", "refit (added mass, e = 0)":
 
 
 def transient_comparison() -> pd.DataFrame:
-    """tau_0 and the slope of the chordwise transients (fit max(tau_0, k I*)): the paper's
-    model with the paper's coefficients (the book's sweep), the calibrated paper's model and
-    the refit (posterior median and 95 % interval over their draws, rounded to their Monte
+    r""":math:`\tau_0` and the slope of the chordwise transients (fit max(:math:`\tau_0`, k I*)):
+    the paper's model with the paper's coefficients (the book's sweep), the calibrated paper's model
+    and the refit (posterior median and 95 % interval over their draws, rounded to their Monte
     Carlo error), and the scaling laws."""
     tau_lin = scaling.evaluate(scaling.derive_tau_linear().result)
     slope_ang = scaling.evaluate(scaling.derive_tau_angular().result, **{"I^*": 1.0})
@@ -258,7 +259,7 @@ def refit_quantiles(column: str, model: str = "refit") -> tuple[float, float, fl
 
 # ------------------------------------------------------------- APW's dimensionless plate
 #: The peer's six cases (file GitHub_Andersen_Pesavento_Wang2005Fig3.m at commit 138c2d3):
-#: (label, I*, the period T its comments quote, initial state (u, v, omega, theta, x, y)).
+#: (label, I*, the period T its comments quote, initial state :math:`(u, v, \omega, \theta, x, y)`).
 #: Its script integrates from t = 0 to 4 T with MATLAB's ode45 at default tolerances.
 PEER_COMMIT = "138c2d337314f119106879e320560a0adbc4d9c0"
 PEER_CASES = (
@@ -275,9 +276,9 @@ APW_RTOL = 1e-10
 
 #: One-term what-ifs for the diagnosis (none is flexwing's model): "derived" is APW's forms on
 #: the derived Kirchhoff equations; "mu1_zero" drops the linear dissipative torque;
-#: "gravity_mirrored" reverses the sign of the weight's component along the chord (-sin theta
-#: -> +sin theta in the u equation) while keeping everything else, as a sign-convention slip
-#: between the gravity term and the kinematics would.
+#: "gravity_mirrored" reverses the sign of the weight's component along the chord
+#: (:math:`-\sin\theta` :math:`\to +\sin \theta` in the u equation) while keeping everything else,
+#: as a sign-convention slip between the gravity term and the kinematics would.
 WHAT_IFS = ("derived", "mu1_zero", "gravity_mirrored")
 
 
@@ -293,8 +294,9 @@ def _gravity_mirrored_rhs(t, y, p):
 @persistent
 def apw_run(I_star: float, y0: tuple, t_end: float, inertia: str = "ellipse",
             what_if: str = "derived"):
-    """Integrate APW's dimensionless plate from APW's state ``y0`` = (u, v, omega, theta, x,
-    y) to ``t_end``; returns (t, Y) with flexwing's lab-frame states."""
+    r"""Integrate APW's dimensionless plate from APW's state ``y0`` =
+        :math:`(u, v, \omega, \theta, x, y)` to ``t_end``; returns (t, Y) with flexwing's lab-frame
+        states."""
 
     if what_if not in WHAT_IFS:
         raise ValueError(f"what_if = {what_if!r}; the allowed values are {WHAT_IFS}")
@@ -308,12 +310,13 @@ def apw_run(I_star: float, y0: tuple, t_end: float, inertia: str = "ellipse",
 
 
 def classify(t, Y, tail: float = 0.5) -> dict:
-    """Regime over the last ``tail`` of a run (states in flexwing's layout, APW's units):
+    r"""Regime over the last ``tail`` of a run (states in flexwing's layout, APW's units):
 
     * "tumbling": the plate turns by more than two full turns, and at least 90 % of all its
       turning goes one way; period = the mean time per full turn;
-    * "fluttering": theta swings within less than half a turn; period = the mean time between
-      successive upward zero crossings of thetadot (one full swing back and forth);
+    * "fluttering": :math:`\theta` swings within less than half a turn; period = the mean time
+      between successive upward zero crossings of :math:`\dot\theta` (one full swing back and
+      forth);
     * "mixed": anything else (swings that go over the edge-on position, turn reversals).
 
     When the swing times do not repeat (no period up to ``N_MAX`` swings, :func:`section_period`:
@@ -321,7 +324,7 @@ def classify(t, Y, tail: float = 0.5) -> dict:
     (:class:`flexwing.base.formatting.Estimate`): one run's mean of a chaotic motion moves with
     the last bits of the arithmetic.
 
-    Also the mean descent rate (in a/(a/U) = U) and the swing amplitude of theta (deg)."""
+    Also the mean descent rate (in a/(a/U) = U) and the swing amplitude of :math:`\theta` (deg)."""
     t, Y = np.asarray(t), np.asarray(Y)
     keep = t >= t[0] + (1 - tail) * (t[-1] - t[0])
     t, Y = t[keep], Y[keep]
@@ -349,7 +352,7 @@ N_PERIODS = 40  # each peer case is run to 40 of its quoted periods for the regi
 
 
 def peer_comparison(inertia: str = "ellipse") -> pd.DataFrame:
-    """flexwing in APW's variables on the peer's six cases: theta and (x, y) at t = T, and
+    r"""flexwing in APW's variables on the peer's six cases: :math:`\theta` and (x, y) at t = T, and
     the regime and period over the second half of a run to 40 T."""
     rows = []
     for label, I_star, T, y0 in PEER_CASES:
@@ -375,7 +378,8 @@ SCAN_T = 800.0  # APW time units
 
 
 def regime_scan(inertia: str = "ellipse", what_if: str = "derived", grid=APW_SCAN) -> pd.DataFrame:
-    """Regime and period against I*, released from rest at theta = 45 deg (the peer's 3a)."""
+    r"""Regime and period against I*, released from rest at :math:`\theta = 45^\circ` (the peer's
+    3a)."""
     y0 = PEER_CASES[0][3]
     rows = []
     for I_star in grid:
@@ -425,10 +429,10 @@ def _crossings(t, f):
 
 
 def section_intervals(t, Y, tail: float = 0.5):
-    """Intervals between successive crossings of a Poincare section over the last ``tail``:
-    for a plate that tumbles (turns one way), its edge-on passages theta = pi/2 + k pi (so the
-    plate's front-back symmetry makes a period-one tumble one half turn); otherwise the upward
-    zero crossings of thetadot."""
+    r"""Intervals between successive crossings of a Poincare section over the last ``tail``:
+    for a plate that tumbles (turns one way), its edge-on passages :math:`\theta = \pi/2 + k \pi`
+    (so the plate's front-back symmetry makes a period-one tumble one half turn); otherwise the
+    upward zero crossings of :math:`\dot\theta`."""
     t, Y = np.asarray(t), np.asarray(Y)
     keep = t >= t[0] + (1 - tail) * (t[-1] - t[0])
     t, Y = t[keep], Y[keep]
@@ -446,8 +450,8 @@ def section_intervals(t, Y, tail: float = 0.5):
 
 
 def section_period(intervals, rtol: float = PERIODIC_RTOL, n_max: int = N_MAX):
-    """Smallest n <= n_max with interval[k + n] = interval[k] (to ``rtol``) for every k; None
-    when there is none (aperiodic) or too few crossings to tell."""
+    r"""Smallest :math:`n \le n_{\text{max}}` with interval[k + n] = interval[k] (to ``rtol``) for
+    every k; None when there is none (aperiodic) or too few crossings to tell."""
     d = np.asarray(intervals)
     for n in range(1, n_max + 1):
         if len(d) >= 4 * n and np.allclose(d[n:], d[:-n], rtol=rtol, atol=0.0):
@@ -552,8 +556,9 @@ def heteroclinic_I_star(lo: float = 1.1, hi: float = 1.4, xtol: float = 2e-6) ->
 
 
 def _jacobian(p, y, h: float = 1e-7):
-    """Central differences. At thetadot = 0 the quadratic torque mu_2 |w| w differences to
-    mu_2 h (2e-8 here) instead of its derivative 0: a bias of that size in any damping."""
+    r"""Central differences. At :math:`\dot\theta = 0` the quadratic torque
+    :math:`\mu_2 \lvert w\rvert w` differences to :math:`\mu_2 h` (2e-8 here) instead of its
+    derivative 0: a bias of that size in any damping."""
     y = np.asarray(y, float)
     return np.column_stack([(am.rhs(0.0, y + h * e, p) - am.rhs(0.0, y - h * e, p)) / (2 * h)
                             for e in np.eye(len(y))])
@@ -571,12 +576,12 @@ def _fixed_speed(p, theta: float, along_chord: bool) -> float:
 
 
 def edge_on_speed(I_star: float = 1.2191) -> float:
-    """APW's V: steady edge-on descent (theta = pi/2), solved from flexwing's rhs."""
+    r"""APW's V: steady edge-on descent :math:`(\theta = \pi/2)`, solved from flexwing's rhs."""
     return _fixed_speed(am.apw_dimensionless(I_star), math.pi / 2, True)
 
 
 def broadside_speed(I_star: float = 1.2191) -> float:
-    """APW's W: steady broadside descent (theta = 0), solved from flexwing's rhs."""
+    r"""APW's W: steady broadside descent :math:`(\theta = 0)`, solved from flexwing's rhs."""
     return _fixed_speed(am.apw_dimensionless(I_star), 0.0, False)
 
 
@@ -605,7 +610,7 @@ def broadside_growth(mu_1: float, I_star: float) -> float:
 
 
 def hopf_mu_1(I_star: float) -> float:
-    """The linear damping mu_1 at which broadside descent loses stability (a complex pair
+    r"""The linear damping :math:`\mu_1` at which broadside descent loses stability (a complex pair
     crosses the imaginary axis), by root-finding on flexwing's linearisation."""
 
     return float(brentq(broadside_growth, 1e-3, 10.0, args=(I_star,), xtol=1e-12))
@@ -623,10 +628,10 @@ def _rk4_step(y, p, h):
 
 @jit
 def _benettin(y, p, d0, n_align, n_units, n_sub):
-    """Mean log growth per unit time of a separation of size ``d0`` between two trajectories,
+    r"""Mean log growth per unit time of a separation of size ``d0`` between two trajectories,
     renormalised every unit of time, over ``n_units`` units after ``n_align`` (not averaged);
-    ``n_sub`` Runge-Kutta steps per unit. The separation is measured in (v_x, v_z, theta,
-    thetadot): the position (x, z) feeds nothing back."""
+    ``n_sub`` Runge-Kutta steps per unit. The separation is measured in
+    :math:`(v_x, v_z, \theta, \dot\theta)`: the position (x, z) feeds nothing back."""
     h = 1.0 / n_sub
     e = np.zeros(6)
     e[2] = d0

@@ -1,35 +1,36 @@
 r"""The calibrated model's 95 % bands of the rebuilt trend figures: the paper's Fig. 3(d) (range
-from H and flight-average descent angle against L_r/L, both spanwise families) and Fig. 6(b, c)
-(range from H and transient duration against I* = I/(rho L W^4), both chordwise families).
+from H and flight-average descent angle against :math:`L_r/L`, both spanwise families) and Fig. 6(b,
+c) (range from H and transient duration against :math:`I^* = I/(\rho L W^4)`, both chordwise
+families).
 
 What is flown
 -------------
 Every posterior draw of :func:`flexwing.studies.calibration.predictive` (``N_DRAWS`` of them,
 with its importance weight) flies every design of a band grid with its own coefficients
-theta = (C_L, C_R, C_D, e, mu) and from its own release height H = H_glide + d, d the depth of
-the draw's own terminal glide line at x = 0 (column ``H`` of ``predictive``), as ``predictive``
-does for the control. A draw that failed there (weight 0) is not flown; at ratio 1 the
-families of a kind are the same uniform plate, flown once per draw and entered for each
+:math:`\theta = (C_L, C_R, C_D, e, \mu)` and from its own release height H = H_glide + d, d the
+depth of the draw's own terminal glide line at x = 0 (column ``H`` of ``predictive``), as
+``predictive`` does for the control. A draw that failed there (weight 0) is not flown; at ratio 1
+the families of a kind are the same uniform plate, flown once per draw and entered for each
 family; a flight that fails
 (a hinge that folds, an integrator that gives up, a chordwise wing that does not settle into
 tumbling within the long fall) keeps weight 0 for that design and its reason in ``status``.
 
 * spanwise: the articulated model with its default hinge terms (those of the figure's lines),
-  one flight from H per design; range x at the landing and the flight average of beta over the
-  phase-locked window of the last ``sweeps.N_LAST`` half-turns (``beta_flight``, as the
+  one flight from H per design; range x at the landing and the flight average of :math:`\beta` over
+  the phase-locked window of the last ``sweeps.N_LAST`` half-turns (``beta_flight``, as the
   figure's lines; fewer whole half-turns for a wing that turns less, NaN below one);
 * chordwise: the rigid model, one fall of ``sweeps.LONG_FALL`` = 6 m per design: the range from
   H is read on its prefix where it first reaches z = -H (the flight from H is that prefix:
-  same release, same equations; linear between output samples 1 ms apart), the terminal beta
-  from the phase-locked window at its end and the transient duration from that beta, as
-  :func:`flexwing.flight.sweeps.chordwise_row` does.
+  same release, same equations; linear between output samples 1 ms apart), the terminal
+  :math:`\beta` from the phase-locked window at its end and the transient duration from that
+  :math:`\beta`, as :func:`flexwing.flight.sweeps.chordwise_row` does.
 
 Flights run at the calibration's tolerance (``calibration.RTOL`` = 1e-7; the book's sweeps use
 1e-8): the bands are quantiles over draws whose ranges spread by centimetres, far above the
 micrometres the tolerance moves a range.
 
-The grids (the named choice of this module): every fourth L_r/L of the book's spanwise grid
-(``SPAN_GRID``: 0.1, 0.2, ..., 1.0) and every other W_r/W of its chordwise grid
+The grids (the named choice of this module): every fourth :math:`L_r/L` of the book's spanwise grid
+(``SPAN_GRID``: 0.1, 0.2, ..., 1.0) and every other :math:`W_r/W` of its chordwise grid
 (``CHORD_GRID``: 0.1, ..., 1.0), ten designs per family; the figures' lines keep the full
 grids. This keeps the bands inside the calibration's time budget (about 2000 flights); the band
 is drawn between its grid points and a feature narrower than one band step (the range cliff of
@@ -65,8 +66,8 @@ COLUMNS = {"spanwise": ("range", "beta_flight"), "chordwise": ("range", "transie
 
 
 def _draws(model: calibration.Model | None = None) -> pd.DataFrame:
-    """Draw index, theta, H and weight of the flown posterior draws that can fly (weight > 0):
-    those of :func:`flexwing.studies.calibration.predictive` for the paper's model (``model``
+    r"""Draw index, :math:`\theta`, H and weight of the flown posterior draws that can fly (weight >
+    0): those of :func:`flexwing.studies.calibration.predictive` for the paper's model (``model``
     None), else those of ``calibration.calibrate(model=model)``, with H = H_glide + d and d the
     depth of the draw's own terminal glide line at x = 0 from its calibration flight."""
     if model is None:
@@ -84,7 +85,8 @@ def _draws(model: calibration.Model | None = None) -> pd.DataFrame:
 
 
 def _span_one(task) -> dict:
-    """One spanwise design under one draw: range and flight-average beta from the draw's H."""
+    r"""One spanwise design under one draw: range and flight-average :math:`\beta` from the draw's
+    H."""
     i, theta, H, family, ratio, _ = task
     paper = calibration.paper_for(theta)
     row = {"draw": i, "family": family, "ratio": ratio, "status": "ok", "range": math.nan,
@@ -103,9 +105,9 @@ def _span_one(task) -> dict:
 
 
 def _chord_one(task) -> dict:
-    """One chordwise design under one draw: range from H (prefix of the long fall; under another
+    r"""One chordwise design under one draw: range from H (prefix of the long fall; under another
     calibration's model its size |x|, since a plate with added mass may tumble the other way
-    and glide towards -x), terminal beta and transient duration."""
+    and glide towards -x), terminal :math:`\beta` and transient duration."""
     i, theta, H, family, ratio, model = task
     paper = calibration.paper_for(theta, model or calibration.RIGID)
     wing = designs.Wing(family, ratio, paper)

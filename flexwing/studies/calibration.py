@@ -3,15 +3,16 @@ quoted measurements, and the posterior-predictive bands of every comparison with
 
 Parameters and priors
 ---------------------
-theta = (C_L, C_R, C_D, e, mu) of :class:`flexwing.paper.constants.Aero` (supplement, "Adjustable
-parameters"). The paper fitted them to flat-plate data and the control's descent and calls them
-adjustable, with no uncertainty. flexwing works in u_i = ln(theta_i / theta_i^paper) and takes
-independent normal priors u_i ~ N(0, s^2), s = ln(PRIOR_FACTOR): the paper's fit is the centre and a
-factor PRIOR_FACTOR either way is one standard deviation; e is also bounded by the plate,
-0 < e < E_MAX = 1/2 (the centre of pressure lies on the chord). The skin-friction floor C_D0 of
-the drag curve (``Assumptions.C_D0_from_blasius``) is not calibrated: it is flexwing's Blasius
-value, fixed, because the terminal descent of a tumbling plate barely sees the drag at zero
-incidence and no quoted number constrains it.
+:math:`\theta = (C_L, C_R, C_D, e, \mu)` of :class:`flexwing.paper.constants.Aero` (supplement,
+"Adjustable parameters"). The paper fitted them to flat-plate data and the control's descent and
+calls them adjustable, with no uncertainty. flexwing works in
+:math:`u_i = \ln(\theta_i / \theta_i^\text{paper})` and takes independent normal priors
+:math:`u_i \sim N(0, s^2)`, s = ln(PRIOR_FACTOR): the paper's fit is the centre and a factor
+PRIOR_FACTOR either way is one standard deviation; e is also bounded by the plate,
+:math:`0 < e < E_{\text{MAX}} = 1/2` (the centre of pressure lies on the chord). The skin-friction
+floor :math:`C_{D0}` of the drag curve (``Assumptions.C_D0_from_blasius``) is not calibrated: it is
+flexwing's Blasius value, fixed, because the terminal descent of a tumbling plate barely sees the
+drag at zero incidence and no quoted number constrains it.
 
 Data and measurement errors (``DATA``)
 --------------------------------------
@@ -25,20 +26,21 @@ Only numbers the text quotes for the control, each with its sentence (``Datum.qu
     St     "For our experiments, St ~ 0.15": normal with sigma = 5 % (the registry's ±10 % for
            "~" read as a 95 % band). St = Omega W / (2 pi V_g) with V_g fixed: a datum on Omega.
 
-Not used: the range x ~ 1 m (it fixes the release height H together with the other three quoted
-pairs, so it is not independent of beta), the transient (the text quotes no number for the
-control's; its velocity and rotation-rate curves are in a figure that is not in the source), and
-the spanwise and chordwise wings (kept for out-of-sample checks).
+Not used: the range :math:`x \sim 1` m (it fixes the release height H together with the other three
+quoted pairs, so it is not independent of :math:`\beta`), the transient (the text quotes no number
+for the control's; its velocity and rotation-rate curves are in a figure that is not in the source),
+and the spanwise and chordwise wings (kept for out-of-sample checks).
 
-Box likelihood of a value y against [lo, hi] with softening sigma (Phi: the normal CDF)::
+Box likelihood of a value y against [lo, hi] with softening :math:`\sigma` (:math:`\Phi`: the normal
+CDF)::
 
     L = Phi((hi - y)/sigma) - Phi((lo - y)/sigma)
 
 Forward model, emulator and sampler
 -----------------------------------
 The forward model is the rigid model (compiled) flying the control from rest over
-``FALL`` = 3 m (terminal beta within 0.02 deg of a 6 m fall for the paper's values), read with
-the phase-locked terminal window of :func:`flexwing.flight.metrics.terminal`.
+``FALL`` = 3 m (terminal :math:`\beta` within 0.02 deg of a 6 m fall for the paper's values), read
+with the phase-locked terminal window of :func:`flexwing.flight.metrics.terminal`.
 
 Zero-likelihood rule: a coefficient set whose flight fails (it leaves the physical range, the
 integrator gives up, it does not fall in 60 s) or whose wing does not settle into periodic
@@ -46,11 +48,11 @@ tumbling (fewer half-turns than the terminal window needs, or a terminal window 
 one-half-turn angles spread by more than ``MAX_SPREAD``, after a second, ``RETRY_FALL`` long
 fall) has likelihood zero, and the reason is kept.
 
-A flight costs about 15 ms, too much for a chain of 10^5 evaluations inside a 30 s budget. The
-chain therefore runs on an emulator: a cubic polynomial in u of (beta, V, Omega), fitted by least
-squares to flights at scrambled-Sobol points (fixed seeds), first over the prior (``N_DESIGN_1``
-points) and then over the box the first posterior occupies (``N_DESIGN_2``); its error on
-held-out flights is added to each datum's variance. emcee's ensemble sampler then runs
+A flight costs about 15 ms, too much for a chain of :math:`10^5` evaluations inside a 30 s budget.
+The chain therefore runs on an emulator: a cubic polynomial in u of :math:`(\beta, V, \Omega)`,
+fitted by least squares to flights at scrambled-Sobol points (fixed seeds), first over the prior
+(``N_DESIGN_1`` points) and then over the box the first posterior occupies (``N_DESIGN_2``); its
+error on held-out flights is added to each datum's variance. emcee's ensemble sampler then runs
 ``N_WALKERS`` x ``N_STEPS`` (vectorised, seeded, differential-evolution move). Last,
 ``N_DRAWS`` draws of the chain are flown with the real model and importance-weighted by
 L_flown / L_emulated, which corrects the emulator's remaining error and applies the
@@ -68,9 +70,9 @@ without the centre-of-pressure torque (``flexwing.studies.added_mass.REFIT``).
 Posterior-predictive verdicts
 -----------------------------
 For each measurement row (``MEASUREMENT_ROWS``) the predictive quantity of a draw is the model's
-value plus a measurement error of the row's sigma (``ROW_SIGMA``); its 95 % interval (weighted
-2.5 and 97.5 % quantiles) is "consistent" with the paper when it contains the quoted value (or
-overlaps the quoted range), else "inconsistent at 95 %".
+value plus a measurement error of the row's :math:`\sigma` (``ROW_SIGMA``); its 95 % interval
+(weighted 2.5 and 97.5 % quantiles) is "consistent" with the paper when it contains the quoted value
+(or overlaps the quoted range), else "inconsistent at 95 %".
 """
 
 from __future__ import annotations
@@ -109,9 +111,9 @@ N_DRAWS = 48  # posterior draws flown with the real model
 SEED = 20170  # every random number of this module starts from this seed
 OUTPUTS = ("beta", "V", "Omega")
 #: The banded measurement rows that are in sample: the control's angle, speed, rate and St are
-#: the likelihood's data, and its ranges follow from the same quoted (beta, range) pairs that fix
-#: each draw's release height. Every other banded row (the accelerations, the tip wing) is a
-#: prediction the calibration was not fitted to.
+#: the likelihood's data, and its ranges follow from the same quoted (:math:`\beta`, range) pairs
+#: that fix each draw's release height. Every other banded row (the accelerations, the tip wing) is
+#: a prediction the calibration was not fitted to.
 IN_SAMPLE = ("flight.beta", "flight.V", "flight.Omega", "s_chord.St", "flight.control.beta",
              "flight.control.range", "flight.loo.control")
 #: The flight models a calibration can fly the control with (names of flexwing.models.FLIGHT):
@@ -157,7 +159,8 @@ class Datum:
     """One quoted measurement of the control wing."""
 
     quantity: str  #: "beta" (deg), "V" (m/s), "Omega" (rad/s) or "St"
-    kind: str      #: "normal" (value, sigma) or "box" (low, high, edge softening sigma)
+    #: "normal" (value, :math:`\sigma`) or "box" (low, high, edge softening :math:`\sigma`)
+    kind: str
     value: float | None
     low: float | None
     high: float | None
@@ -209,7 +212,7 @@ def check_data(data=DATA) -> tuple:
 
 
 def check_prior(factor: float = PRIOR_FACTOR, paper: Paper = PAPER) -> float:
-    """The prior's one-sigma factor, checked (and the paper's values it is centred on)."""
+    r"""The prior's one-:math:`\sigma` factor, checked (and the paper's values it is centred on)."""
     factor = validate.real("prior factor", factor, 1.0, 10.0, lo_open=True,
                            why="one standard deviation of the log-normal priors, as a factor")
     for name in PARAMETERS:
@@ -224,7 +227,7 @@ def centre(paper: Paper = PAPER, model: Model = RIGID) -> np.ndarray:
 
 
 def theta_of(u, model: Model = RIGID) -> np.ndarray:
-    """theta = theta_paper exp(u) (rows of u)."""
+    r""":math:`\theta = \theta_\text{paper} e^u` (rows of u)."""
     return centre(model=model) * np.exp(np.asarray(u, float))
 
 
@@ -233,7 +236,8 @@ def _u_max_e() -> float:
 
 
 def u_max(model: Model = RIGID) -> np.ndarray:
-    """The largest u of each of ``model``'s parameters: e < E_MAX, the others unbounded."""
+    r"""The largest u of each of ``model``'s parameters: :math:`e < E_{\text{MAX}}`, the others
+    unbounded."""
     return np.array([_u_max_e() if n == "e" else math.inf for n in model.parameters])
 
 
@@ -251,9 +255,9 @@ def _frame(t, Y):
 
 
 def forward(theta, fall: float = FALL, model: Model = RIGID) -> dict:
-    """Terminal beta (deg), V, Omega, St, glide intercept of the control with coefficients
-    ``theta`` (``model``'s flight model, compiled), or NaNs with ``status`` saying why the wing
-    gives no terminal tumbling (the zero-likelihood rule). Invalid ``theta`` raises
+    r"""Terminal :math:`\beta` (deg), V, :math:`\Omega`, St, glide intercept of the control with
+    coefficients ``theta`` (``model``'s flight model, compiled), or NaNs with ``status`` saying why
+    the wing gives no terminal tumbling (the zero-likelihood rule). Invalid ``theta`` raises
     ValueError."""
     paper = paper_for(theta, model)  # validates each coefficient (Aero)
     wing = designs.control(paper)
@@ -309,9 +313,10 @@ def _norm_cdf(x):
 
 
 def log_likelihood(values: dict, data=DATA, extra_var: dict | None = None):
-    """ln L of model values {quantity: array or float} (beta, V, Omega; St follows from Omega).
-    ``extra_var`` adds a variance per quantity (the emulator's error). A NaN value (a wing that
-    gives no terminal tumbling) has ln L = -inf: the zero-likelihood rule, never a NaN."""
+    r"""ln L of model values {quantity: array or float} (:math:`\beta, V, \Omega`; St follows from
+    :math:`\Omega`). ``extra_var`` adds a variance per quantity (the emulator's error). A NaN value
+    (a wing that gives no terminal tumbling) has ln L = -inf: the zero-likelihood rule, never a
+    NaN."""
     extra_var = extra_var or {}
     W, V_g = PAPER.planform.W, PAPER.materials.V_g
     total = 0.0
@@ -335,7 +340,8 @@ def log_likelihood(values: dict, data=DATA, extra_var: dict | None = None):
 
 
 def log_prior(u, factor: float = PRIOR_FACTOR, model: Model = RIGID):
-    """ln prior of rows of u (normal in ln theta, e < E_MAX), up to a constant."""
+    r"""ln prior of rows of u (normal in :math:`\ln \theta`, :math:`e < E_{\text{MAX}}`), up to a
+    constant."""
     u = np.atleast_2d(np.asarray(u, float))
     s = math.log(factor)
     lp = -0.5 * np.sum((u / s) ** 2, axis=1)
@@ -345,16 +351,16 @@ def log_prior(u, factor: float = PRIOR_FACTOR, model: Model = RIGID):
 # ----------------------------------------------------------------------------- the emulator
 @functools.cache
 def _monomials(d: int, degree: int) -> np.ndarray:
-    """Index triples (i, j, k) into [1, z_1 .. z_d] of the monomials of degree <= ``degree``
-    (2 or 3): z_i z_j z_k with 0 standing for the constant 1."""
+    r"""Index triples (i, j, k) into :math:`[1, z_1 \ldots z_d]` of the monomials of degree <=
+    ``degree`` (2 or 3): :math:`z_i z_j z_k` with 0 standing for the constant 1."""
     return np.array(sorted({tuple(sorted(c)) for c in itertools.product(range(d + 1),
                                                                          repeat=3)
                             if sum(1 for i in c if i) <= degree}), dtype=int)
 
 
 def _features(z, degree: int = 3):
-    """Monomials of degree <= ``degree`` (2 or 3) of the columns of z (1, z_i, z_i z_j,
-    z_i z_j z_k), one column each."""
+    r"""Monomials of degree <= ``degree`` (2 or 3) of the columns of z
+    :math:`(1, z_i, z_i z_j, z_i z_j z_k)`, one column each."""
     z = np.atleast_2d(z)
     one = np.column_stack([np.ones(len(z)), z])
     m = _monomials(z.shape[1], degree)
@@ -380,8 +386,8 @@ class Emulator:
 
 
 def fit_emulator(u, table: pd.DataFrame, lo, hi, holdout: int = 4, degree: int = 3) -> Emulator:
-    """Least-squares polynomial fit of (beta, V, Omega) on the tumbling design points; every
-    ``holdout``-th of them is held out first to measure the error, then the fit uses all."""
+    r"""Least-squares polynomial fit of :math:`(\beta, V, \Omega)` on the tumbling design points;
+    every ``holdout``-th of them is held out first to measure the error, then the fit uses all."""
     ok = (table["status"] == "ok").to_numpy()
     u, table = np.asarray(u)[ok], table[ok].reset_index(drop=True)
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
@@ -553,15 +559,16 @@ def posterior_table(result: dict | None = None) -> pd.DataFrame:
 
 
 def correlations(result: dict | None = None) -> pd.DataFrame:
-    """Posterior correlation matrix of ln theta."""
+    r"""Posterior correlation matrix of :math:`\ln \theta`."""
     r = calibrate() if result is None else result
     names = r["model"].parameters
     return pd.DataFrame(np.corrcoef(r["flat"].T), index=names, columns=names)
 
 
 def monte_carlo_error(result: dict | None = None) -> dict:
-    """Monte Carlo standard error of each posterior median (ln theta units: sd / sqrt(ESS)),
-    as a relative error of theta: the digits the printed medians can support."""
+    r"""Monte Carlo standard error of each posterior median (:math:`\ln\theta` units:
+    :math:`\text{sd}/\sqrt{\text{ESS}}`), as a relative error of :math:`\theta`: the digits the
+    printed medians can support."""
     r = calibrate() if result is None else result
     sd = np.std(r["flat"], axis=0)
     return {n: float(sd[i] / math.sqrt(r["summary"]["ess"][i]))
@@ -578,7 +585,8 @@ def range_at(df: pd.DataFrame, H: float) -> float:
 
 
 def _predict_one(u) -> dict:
-    """Everything a measurement row compares, under coefficients exp(u) theta_paper."""
+    r"""Everything a measurement row compares, under coefficients
+    :math:`e^u \theta_\text{paper}`."""
     theta = theta_of(u)
     paper = paper_for(theta)
     out = {"status": "ok"}
@@ -608,9 +616,10 @@ def _predict_one(u) -> dict:
 
 @persistent
 def predictive() -> pd.DataFrame:
-    """The flown posterior draws: the control (beta, V, Omega, St, range from H, leave-one-out
-    range) and the L_r/L = 0.75 tip wing (beta, range, leave-one-out range, gain over the
-    control), with the draw's importance weight; H = H_glide + d with the draw's own d."""
+    r"""The flown posterior draws: the control (:math:`\beta`, V, :math:`\Omega`, St, range from H,
+    leave-one-out range) and the :math:`L_r/L = 0.75` tip wing (:math:`\beta`, range, leave-one-out
+    range, gain over the control), with the draw's importance weight; H = H_glide + d with the
+    draw's own d."""
     r = calibrate()
     rows = pmap(_predict_one, list(r["u_draws"]))
     df = pd.DataFrame(rows)
@@ -757,7 +766,7 @@ def model_quantiles(column: str, levels=(0.025, 0.5, 0.975)) -> list[float]:
 
 
 def tip_gain() -> dict:
-    """The central question: the gain (%) of the L_r/L = 0.75 tip wing's range over the
+    r"""The central question: the gain (%) of the :math:`L_r/L = 0.75` tip wing's range over the
     control's under the calibrated coefficients: 95 % interval, median, largest over the flown
     draws, and the quoted 15 %."""
     df = predictive()
@@ -774,8 +783,8 @@ def _replace_datum(data, quantity, **changes):
     return tuple(replace(d, **changes) if d.quantity == quantity else d for d in data)
 
 
-#: The likelihood's choices tried against the base case: the measurement error of beta halved
-#: and doubled, and the St datum left out (the emulator of the base case, a chain each).
+#: The likelihood's choices tried against the base case: the measurement error of :math:`\beta`
+#: halved and doubled, and the St datum left out (the emulator of the base case, a chain each).
 VARIANTS = {
     "beta error halved (0.5 deg)": lambda: _replace_datum(DATA, "beta", sigma=0.5),
     "beta error doubled (2 deg)": lambda: _replace_datum(DATA, "beta", sigma=2.0),
@@ -785,9 +794,9 @@ VARIANTS = {
 
 @persistent
 def variants(n_steps: int = 600) -> pd.DataFrame:
-    """Posterior medians of the coefficients and of the emulated beta, V, Omega as stated and
-    under each of ``VARIANTS`` (same emulator and seed; the chains stay inside the emulator's
-    box)."""
+    r"""Posterior medians of the coefficients and of the emulated :math:`\beta`, V, :math:`\Omega`
+    as stated and under each of ``VARIANTS`` (same emulator and seed; the chains stay inside the
+    emulator's box)."""
     r = calibrate()
     em = r["emulator"]
     rows = []

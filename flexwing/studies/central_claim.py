@@ -1,12 +1,12 @@
 r"""The paper's central claim put to a physical test: can tip flutter give a 15 % longer range?
 
-The paper reports that wings with flexible tips at L_r/L = 0.75 fly about 15 % farther than the
-rigid control, that its quasi-steady model does not show it, and that flutter-induced drag
+The paper reports that wings with flexible tips at :math:`L_r/L = 0.75` fly about 15 % farther than
+the rigid control, that its quasi-steady model does not show it, and that flutter-induced drag
 reduction (a weaker tip vortex measured in a wind tunnel) is the candidate mechanism. This module
 computes what the text's own numbers and beam theory allow about that mechanism. Everything is
 flexwing's extension, not the paper's model.
 
-Plausibility budget (one flexible tip, L_hat = L_f/2 = (1 - lambda) L / 2, one sheet)::
+Plausibility budget (one flexible tip, :math:`\hat L = L_f/2 = (1 - \lambda) L / 2`, one sheet)::
 
     f_vac = (beta_1^2 / 2 pi) sqrt(E J / (sigma_f W L_hat^4))      clamped-free beam, first mode
     f_air = f_vac / sqrt(1 + m_a / (sigma_f W))                    with the air's added mass
@@ -15,41 +15,43 @@ Plausibility budget (one flexible tip, L_hat = L_f/2 = (1 - lambda) L / 2, one s
     zeta  = q L_hat^4 / (8 E J),  q = (1/2) rho U^2 C_D W          static tip deflection
 
 ``J = W h_f^3 / 12`` and ``sigma_f = rho_eff h_f`` (the sheet density of the flown 1.30 g, as the
-flights use; the stiffness chapter's cantilever uses the printed rho_s, 10 % lighter). The added
-mass is the normal added mass per unit span of the strip-theory plate of
+flights use; the stiffness chapter's cantilever uses the printed :math:`\rho_s`, 10 % lighter). The
+added mass is the normal added mass per unit span of the strip-theory plate of
 :func:`flexwing.models.added_mass.added_masses` (derived in :mod:`flexwing.derive.kirchhoff`):
 every spanwise strip of the tip is a 2-D flat plate of chord W moving normal to itself. A tip
 shorter than its chord lets the air escape round its free end, so the strip value is an upper
-bound on the added mass and f_air a lower bound on the frequency in air: the true frequency lies
-between f_air and f_vac. The static load takes the largest (broadside) drag coefficient C_D of
-the paper's fit and ignores the tip's weight and inertia, which oppose it ("M_aero / M_inertia =
-3/2" in the paper's scaling): zeta is an upper bound on the static deflection.
+bound on the added mass and :math:`f_{\text{air}}` a lower bound on the frequency in air: the true
+frequency lies between :math:`f_{\text{air}}` and :math:`f_{\text{vac}}`. The static load takes the
+largest (broadside) drag coefficient :math:`C_D` of the paper's fit and ignores the tip's weight and
+inertia, which oppose it (":math:`M_{\text{aero}} / M_{\text{inertia}}` = 3/2" in the paper's
+scaling): :math:`\zeta` is an upper bound on the static deflection.
 
 The go/no-go reading rests on the paper's own tunnel observation (``TUNNEL_ANCHOR``): "at V = 1 m/s,
 we observed little or no deflection for all wing tips", and at 2 m/s flutter of 2-30 mm. The most
-flexible tip the paper names is the stiffness test's L_f/2 = 57.5 mm. flexwing assumes that onset
-is set by the reduced velocity U/(f_n W) (same sheet, same chord, the same angles of attack), so
-that a tip in flight at a reduced velocity below that of the 57.5 mm tip at 1 m/s is where the
-tunnel saw no flutter ("excluded"), one at or above that tip's value at 2 m/s is where it saw
-flutter ("possible"), and between the two the text does not decide ("undetermined"). The flight
+flexible tip the paper names is the stiffness test's :math:`L_f/2 = 57.5` mm. flexwing assumes that
+onset is set by the reduced velocity :math:`U/(f_n W)` (same sheet, same chord, the same angles of
+attack), so that a tip in flight at a reduced velocity below that of the 57.5 mm tip at 1 m/s is
+where the tunnel saw no flutter ("excluded"), one at or above that tip's value at 2 m/s is where it
+saw flutter ("possible"), and between the two the text does not decide ("undetermined"). The flight
 speed is the top of the quoted range (1.9 m/s, the least favourable to "excluded");
-``speed_with_rotation`` adds the tumbling's own chordwise speed Omega W / 2 at the top quoted
-Omega, an upper bound on the wind any part of the tip sees.
+``speed_with_rotation`` adds the tumbling's own chordwise speed :math:`\Omega W / 2` at the top
+quoted :math:`\Omega`, an upper bound on the wind any part of the tip sees.
 
 Resolution of the drop tests (``detectable_difference``): the text gives seven flights per wing
 and no spread of the ranges. flexwing reads the only quoted flight-to-flight number, the
-chordwise wings' "43 ± 1 deg", as the standard deviation sigma_beta of one flight's terminal
-angle (``RESOLUTION_READING``), turns it into a range spread by the glide law x = H / tan(beta),
-sigma_x / x = sigma_beta / (sin beta cos beta), and asks for the smallest difference of two
-seven-flight means that a two-sided t test at 5 % detects with 80 % power:
-delta = (t_{0.975, 12} + t_{0.80, 12}) sqrt(2 / 7) sigma_x. The other reading (the ±1 deg is the
-spread of the wings' means) is computed beside it.
+chordwise wings' "43 ± 1 deg", as the standard deviation :math:`\sigma_{\beta}` of one flight's
+terminal angle (``RESOLUTION_READING``), turns it into a range spread by the glide law
+:math:`x = H / \tan(\beta)`, :math:`\sigma_x / x = \sigma_{\beta} / (\sin \beta \cos \beta)`, and
+asks for the smallest difference of two seven-flight means that a two-sided t test at 5 % detects
+with 80 % power: :math:`\delta = (t_{0.975, 12} + t_{0.80, 12}) \sqrt{2 / 7}\, \sigma_x`. The other
+reading (the ±1 deg is the spread of the wings' means) is computed beside it.
 
 Meandering (``meander_circulation``): a Lamb-Oseen tip vortex (vorticity
-omega = Gamma / (pi r_c^2) exp(-r^2 / r_c^2)) whose centre follows a tip fluttering as A sin(phi),
-time-averaged over whole periods, and the circulation of that mean field inside a circle of
-radius R about the mean centre: the fraction of a 2-D Gaussian (variance r_c^2 / 2 per axis)
-centred at distance A abs(sin phi) that lies inside R, averaged over phi.
+:math:`\omega = \Gamma / (\pi r_c^2) \exp(-r^2 / r_c^2)`) whose centre follows a tip fluttering as A
+:math:`\sin(\phi)`, time-averaged over whole periods, and the circulation of that mean field inside
+a circle of radius R about the mean centre: the fraction of a 2-D Gaussian (variance
+:math:`r_c^2 / 2` per axis) centred at distance A :math:`\lvert \sin \phi\rvert` that lies inside R,
+averaged over :math:`\phi`.
 """
 
 from __future__ import annotations
@@ -100,7 +102,7 @@ TWIN_DRAWS = 8
 
 # ----------------------------------------------------------------------- the budget
 def tip_length(lam: float, paper: Paper = PAPER) -> float:
-    """L_hat = L_f / 2 (m) of the flexible-tips design at ``lam`` = L_r/L."""
+    r""":math:`\hat L = L_f / 2` (m) of the flexible-tips design at ``lam`` = :math:`L_r/L`."""
     return designs.flexible_tips(lam, paper).L_hat
 
 
@@ -113,7 +115,7 @@ def _sheet(paper: Paper = PAPER):
 
 
 def added_mass_ratio(paper: Paper = PAPER) -> float:
-    """m_a / (sigma_f W): the air's added mass over the sheet's mass, per unit span."""
+    r""":math:`m_a / (\sigma_f W)`: the air's added mass over the sheet's mass, per unit span."""
     wing, _, sigma, m_a = _sheet(paper)
     return m_a / (sigma * wing.W)
 
@@ -129,13 +131,14 @@ def frequency(L_hat: float, air: bool = True, paper: Paper = PAPER) -> float:
 
 
 def reduced_velocity(U: float, L_hat: float, air: bool = True, paper: Paper = PAPER) -> float:
-    """U / (f_n W) of a tip of length ``L_hat`` in a wind ``U`` (m/s)."""
+    r""":math:`U / (f_n W)` of a tip of length ``L_hat`` in a wind ``U`` (m/s)."""
     check_positive("U", U)
     return U / (frequency(L_hat, air, paper) * paper.planform.W)
 
 
 def static_deflection(U: float, L_hat: float, paper: Paper = PAPER) -> float:
-    """Tip deflection (m) of the cantilever under the broadside load (1/2) rho U^2 C_D W."""
+    r"""Tip deflection (m) of the cantilever under the broadside load
+    :math:`(1/2) \rho U^2 C_D W`."""
     check_positive("U", U)
     L_hat = check_positive("L_hat", L_hat)
     _, EJ, _, _ = _sheet(paper)
@@ -149,18 +152,18 @@ def flight_speed() -> float:
 
 
 def speed_with_rotation() -> float:
-    """V + Omega W / 2 at the top quoted V and Omega (m/s): the fastest wind any point of a
-    tumbling tip meets (the chord's edge, moving with the rotation against the flow)."""
+    r""":math:`V + \Omega W / 2` at the top quoted V and :math:`\Omega` (m/s): the fastest wind any
+    point of a tumbling tip meets (the chord's edge, moving with the rotation against the flow)."""
     return flight_speed() + float(quoted.value("flight.Omega")[1]) * PAPER.planform.W / 2
 
 
 def anchor_length() -> float:
-    """L_hat (m) of the most flexible tip the paper names (the stiffness test's)."""
+    r""":math:`\hat L` (m) of the most flexible tip the paper names (the stiffness test's)."""
     return quoted.value(TUNNEL_ANCHOR["L_hat"]) * 1e-3
 
 
 def anchor_reduced_velocities() -> dict:
-    """U/(f_n W) of the paper's longest tip at the tunnel's quiet (1 m/s) and fluttering
+    r""":math:`U/(f_n W)` of the paper's longest tip at the tunnel's quiet (1 m/s) and fluttering
     (2 m/s) speeds: the thresholds of the go/no-go reading (with air; the vacuum values differ
     by the same factor for every tip, so the reading does not depend on the choice)."""
     L = anchor_length()
@@ -177,18 +180,20 @@ def reading(U_R: float) -> str:
 
 
 def excluded_above(U: float | None = None) -> float:
-    """L_r/L above which a tip in a wind ``U`` (default: the top quoted flight speed) sits below
-    the quiet anchor: L_hat = L_anchor sqrt(V_quiet / U), lambda = 1 - 2 L_hat / L.
+    r""":math:`L_r/L` above which a tip in a wind ``U`` (default: the top quoted flight speed) sits
+    below the quiet anchor: :math:`\hat L = \hat L_\text{anchor} \sqrt{V_\text{quiet} / U}`,
+    :math:`\lambda = 1 - 2 \hat L / L`.
 
-    U_R scales as U L_hat^2 for a fixed sheet, so the bound needs no frequency at all."""
+    :math:`U_R` scales as :math:`U \hat L^2` for a fixed sheet, so the bound needs no frequency at
+    all."""
     U = flight_speed() if U is None else check_positive("U", U)
     L_hat = anchor_length() * math.sqrt(quoted.value(TUNNEL_ANCHOR["quiet"]) / U)
     return max(0.0, 1.0 - 2 * L_hat / PAPER.planform.L)
 
 
 def quiet_speed_of(lam: float) -> float:
-    """Wind (m/s) at which the tip at ``lam`` reaches the quiet anchor's reduced velocity:
-    V_quiet (L_anchor / L_hat)^2."""
+    r"""Wind (m/s) at which the tip at ``lam`` reaches the quiet anchor's reduced velocity:
+    :math:`V_\text{quiet} (\hat L_\text{anchor} / \hat L)^2`."""
     return quoted.value(TUNNEL_ANCHOR["quiet"]) * (anchor_length() / tip_length(lam)) ** 2
 
 
@@ -232,16 +237,17 @@ def budget_row(lam: float) -> dict:
 
 
 def optimal_margin() -> float:
-    """How far the optimal wing's tip sits below the quiet anchor in flight: U_R,quiet over its
-    U_R at the top quoted flight speed with the rotation added (> 1: below the anchor)."""
+    r"""How far the optimal wing's tip sits below the quiet anchor in flight:
+    :math:`U_{R,\text{quiet}}` over its :math:`U_R` at the top quoted flight speed with the rotation
+    added (> 1: below the anchor)."""
     return anchor_reduced_velocities()["quiet"] / budget_row(OPTIMAL)["U_R, flight + rotation"]
 
 
 # ----------------------------------------------------------------------- resolution
 def range_spread(sigma_beta_deg: float | None = None, beta_deg: float | None = None) -> float:
-    """sigma_x / x = sigma_beta / (sin beta cos beta) of the glide law x = H / tan(beta)
-    (fraction); defaults from the quoted "43 ± 1 deg": beta its centre, sigma_beta its
-    half-width."""
+    r""":math:`\sigma_x / x = \sigma_{\beta} / (\sin \beta \cos \beta)` of the glide law
+    :math:`x = H / \tan(\beta)` (fraction); defaults from the quoted "43 ± 1 deg": :math:`\beta` its
+    centre, :math:`\sigma_{\beta}` its half-width."""
     lo, hi = quoted.value("chord.beta_value")
     sb = (hi - lo) / 2 if sigma_beta_deg is None else check_positive("sigma_beta_deg",
                                                                       sigma_beta_deg)
@@ -253,9 +259,10 @@ def range_spread(sigma_beta_deg: float | None = None, beta_deg: float | None = N
 
 def detectable_difference(cv: float, n: int | None = None, alpha: float = ALPHA,
                           power: float = POWER) -> float:
-    """Smallest difference of two n-flight mean ranges (as a fraction of the range) that a
+    r"""Smallest difference of two n-flight mean ranges (as a fraction of the range) that a
     two-sided two-sample t test at level ``alpha`` detects with ``power``, for a flight-to-flight
-    coefficient of variation ``cv``: (t_{1-alpha/2, 2n-2} + t_{power, 2n-2}) cv sqrt(2/n)."""
+    coefficient of variation ``cv``:
+    :math:`(t_{1-\alpha/2,\, 2n-2} + t_{\text{power},\, 2n-2})\, \text{cv} \sqrt{2/n}`."""
 
     n = int(quoted.value("flight.repeats")) if n is None else n
     if not (isinstance(n, int) and n >= 2):
@@ -292,9 +299,9 @@ def mass_spread_effect() -> float:
 
 
 def mass_spread_effect_measured() -> float:
-    """The same range change (fraction) at the paper's measured mass sensitivity instead of the
+    r"""The same range change (fraction) at the paper's measured mass sensitivity instead of the
     model's: a rigid wing needs half the weight for the 15 % gain ("its weight would have to be
-    reduced by half"), read as a power law x ~ m^e, e = ln(1.15) / ln(0.5)."""
+    reduced by half"), read as a power law :math:`x \sim m^e`, e = ln(1.15) / ln(0.5)."""
     lo, hi = quoted.value("design.mass")
     e = math.log(1 + quoted.value("flight.tips075.gain") / 100) / math.log(
         quoted.value("flight.half_weight"))
@@ -304,12 +311,12 @@ def mass_spread_effect_measured() -> float:
 # ----------------------------------------------------------------------- the missing control
 @persistent
 def rigid_tip_control(lam: float = OPTIMAL) -> pd.DataFrame:
-    """The tip design's mass layout with rigid tips, against the same design flexible and
+    r"""The tip design's mass layout with rigid tips, against the same design flexible and
     against the control, in every model flexwing has.
 
     Rigid and added-mass models: the plate has no hinge, and the spanwise layout does not enter
-    (strip theory; I = m W^2 / 12 for every spanwise design), so the rigid-tip wing is the control
-    by construction; it is flown anyway, and its ranges are distances (the added-mass wing
+    (strip theory; :math:`I = m W^2 / 12` for every spanwise design), so the rigid-tip wing is the
+    control by construction; it is flown anyway, and its ranges are distances (the added-mass wing
     tumbles the other way and drifts towards -x, as in its chapter). Articulated and coupled
     models: the hinge stiffness
     times ``RIGID_TIP_FACTOR`` (the coupled model keeps the real masses of the rigid middle and
@@ -428,9 +435,9 @@ def extension_at_top_deficit(lam: float = OPTIMAL) -> dict:
 
 # ----------------------------------------------------------------------- meandering
 def meander_circulation(A_over_R: float, rc_over_R: float, n_phase: int = 2001) -> float:
-    """Circulation of the time-averaged field inside a fixed circle R about the mean centre, over
-    the true circulation, for a Lamb-Oseen vortex of core r_c whose centre oscillates as
-    A sin(phi) (whole periods)."""
+    r"""Circulation of the time-averaged field inside a fixed circle R about the mean centre, over
+    the true circulation, for a Lamb-Oseen vortex of core :math:`r_c` whose centre oscillates as
+    A :math:`\sin(\phi)` (whole periods)."""
 
     check_in_range("A_over_R", A_over_R, 0.0, 100.0, lo_open=False)
     rc_over_R = check_positive("rc_over_R", rc_over_R)
@@ -442,8 +449,8 @@ def meander_circulation(A_over_R: float, rc_over_R: float, n_phase: int = 2001) 
 
 
 def meander_peak(A_over_rc: float) -> float:
-    """Peak vorticity of the time-averaged field over the true peak:
-    exp(-k) I_0(k), k = A^2 / (2 r_c^2) (sinusoidal displacement of amplitude A)."""
+    r"""Peak vorticity of the time-averaged field over the true peak:
+    exp(-k) I_0(k), :math:`k = A^2 / (2 r_c^2)` (sinusoidal displacement of amplitude A)."""
 
     check_in_range("A_over_rc", A_over_rc, 0.0, 1e3, lo_open=False)
     return float(i0e(A_over_rc**2 / 2))
@@ -459,7 +466,7 @@ def meander_amplitude_for(deficit: float, rc_over_R: float) -> float:
 
 
 def meander_table(rc_over_R=(0.1, 0.25, 0.5), deficits=(0.10, 0.30)) -> pd.DataFrame:
-    """A / R that smearing alone needs for each quoted deficit, per core size r_c / R."""
+    r"""A / R that smearing alone needs for each quoted deficit, per core size :math:`r_c / R`."""
     return pd.DataFrame([{"r_c / R": rc, **{f"A / R for a {100 * d:.0f} % deficit":
                                               meander_amplitude_for(d, rc) for d in deficits}}
                          for rc in rc_over_R])

@@ -100,8 +100,8 @@ def max_range_ratio(families=designs.SPANWISE) -> float:
 
 
 def best_ratio(family: str) -> float:
-    """L_r/L of the longest flight, the rigid L_r/L = 1 included (ties within 1 um go to the
-    stiffer wing): the criterion of ``studies.paper.best_ratio``."""
+    r""":math:`L_r/L` of the longest flight, the rigid :math:`L_r/L = 1` included (ties within 1 um
+    go to the stiffer wing): the criterion of ``studies.paper.best_ratio``."""
     df = sweep(family)
     df = df[df["status"] == "ok"]
     top = df["range"].max()
@@ -114,13 +114,14 @@ def folded_count(family: str) -> int:
 
 
 def fold_threshold(family: str = "flexible_base") -> float:
-    """Largest L_r/L of the grid that folds under the coupled model (0 when none does)."""
+    r"""Largest :math:`L_r/L` of the grid that folds under the coupled model (0 when none does)."""
     bad = sweep(family)[sweep(family)["status"] != "ok"]
     return float(bad["ratio"].max()) if len(bad) else 0.0
 
 
 def max_amplitude(family: str) -> float:
-    """Largest abs(gamma) (deg, second half of each flight) over the grid, coupled model."""
+    r"""Largest :math:`\lvert \gamma\rvert` (deg, second half of each flight) over the grid, coupled
+    model."""
     return float(_ok(sweep(family))["deflection_amplitude"].max())
 
 
@@ -133,7 +134,7 @@ RANGE_RESOLUTION = 1e-3  # m: a flight's range is converged to better than 1 mm 
 
 
 def range_rank_correlation(family: str) -> float:
-    """Spearman rank correlation of range with L_r/L over the flying wings (control
+    r"""Spearman rank correlation of range with :math:`L_r/L` over the flying wings (control
     included): positive when range declines as flexibility grows. Ranges are compared at the
     resolution of a flight (``RANGE_RESOLUTION``), so that the near-rigid wings, whose ranges
     agree to far better than that, tie instead of being ordered by integration noise."""
@@ -146,7 +147,8 @@ def range_rank_correlation(family: str) -> float:
 
 @persistent
 def turns(family: str, model: str = "coupled"):
-    """Full turns abs(theta(end) - theta(0)) / 2 pi of each flying design of the grid."""
+    r"""Full turns :math:`\lvert\theta(\text{end}) - \theta(0)\rvert / 2\pi` of each flying design
+    of the grid."""
     rows = []
     for r in GRID[:-1]:
         try:
@@ -162,7 +164,7 @@ MIN_TURNS = 1.0  # a wing that never completes one full turn before landing does
 
 
 def tumbling_onset(family: str = "flexible_base") -> float:
-    """Smallest L_r/L from which every stiffer wing of the grid tumbles (at least
+    r"""Smallest :math:`L_r/L` from which every stiffer wing of the grid tumbles (at least
     ``MIN_TURNS`` full turns before landing), coupled model."""
     df = turns(family)
     r, tumbles = df["ratio"].to_numpy(), (df["turns"] >= MIN_TURNS).to_numpy()
@@ -182,9 +184,9 @@ def non_tumbling_range(family: str = "flexible_base") -> tuple:
 
 # --------------------------------------------------------------------- what coupling adds
 def neglected_inertia(family: str, ratio: float) -> dict:
-    """In the decoupled flight of a design: the largest and mean pane share of the tumbling
-    inertia 2 I_x sin^2(gamma) / I, and the largest distance of the centre of mass from the
-    reference point (mm) -- what the paper's model leaves out."""
+    r"""In the decoupled flight of a design: the largest and mean pane share of the tumbling
+    inertia :math:`2 I_x \sin^2(\gamma) /` I, and the largest distance of the centre of mass from
+    the reference point (mm) -- what the paper's model leaves out."""
     f = flight(family, ratio, "articulated")
     w = f.wing
     share = 2 * w.I_x * np.sin(f.df["gamma"].to_numpy()) ** 2 / w.I
@@ -195,7 +197,7 @@ def neglected_inertia(family: str, ratio: float) -> dict:
 
 # ------------------------------------------------------------------------ mechanics checks
 def no_damping_paper():
-    """The paper's constants with the hinge damper removed (k_s = 0)."""
+    r"""The paper's constants with the hinge damper removed :math:`(k_s = 0)`."""
     return dataclasses.replace(PAPER, hinge=dataclasses.replace(PAPER.hinge,
                                                                  k_s_per_length=0.0))
 
@@ -205,8 +207,8 @@ MECHANICS_STATE = (0.0, 0.0, 1.0, -0.5, 0.4, 30.0, 0.3, 0.0)  # SI: moving, tumb
 
 def air_off_flight(family: str, ratio: float, t_end: float = 1.0, rtol: float = 1e-11,
                    y0=MECHANICS_STATE, stiffness_factor: float = 1.0):
-    """(t, Y, p): the coupled wing with the air off and k_s = 0, from a moving, tumbling and
-    bent state, integrated by LSODA at ``rtol`` (atol = rtol / 10)."""
+    r"""(t, Y, p): the coupled wing with the air off and :math:`k_s = 0`, from a moving, tumbling
+    and bent state, integrated by LSODA at ``rtol`` (atol = rtol / 10)."""
 
     w = designs.Wing(family, ratio, no_damping_paper())
     p = coupled.params(w, air=False, stiffness_factor=stiffness_factor)
@@ -218,9 +220,9 @@ def air_off_flight(family: str, ratio: float, t_end: float = 1.0, rtol: float = 
 
 @persistent
 def conservation(family: str, ratio: float, rtol: float = 1e-11) -> dict:
-    """Relative drift of the energy and of the angular momentum about the centre of mass,
+    r"""Relative drift of the energy and of the angular momentum about the centre of mass,
     the centre of mass's fitted vertical acceleration, and how much the tumbling rate and
-    gamma vary (the coupling at work), air off and k_s = 0."""
+    :math:`\gamma` vary (the coupling at work), air off and :math:`k_s = 0`."""
     t, Y, p = air_off_flight(family, ratio, rtol=rtol)
     E, H = coupled.energy(Y, p), coupled.angular_momentum(Y, p)
     xG, zG = coupled.centre_of_mass(Y, p)
@@ -243,9 +245,9 @@ def conservation_table() -> pd.DataFrame:
 
 @persistent
 def stiffness_convergence(family: str, ratio: float, factors=(10, 100, 1000, 10000)):
-    """Largest distance of the coupled trajectory to the rigid control's (the rigid model of
+    r"""Largest distance of the coupled trajectory to the rigid control's (the rigid model of
     the same mass m and inertia I) as K is multiplied by each factor, and the local order
-    log10(d_k / d_{k+1}) per decade of K."""
+    :math:`\log_{10}(d_k / d_{k+1})` per decade of K."""
     H = release.release_height()
     ctrl = simulate.fly(designs.control(), H=H).df
     rows = []
@@ -270,9 +272,10 @@ def convergence_order(family: str, ratio: float) -> float:
 
 @persistent
 def dropped_coupling_drift(family: str = "flexible_base", ratio: float = 0.6) -> dict:
-    """What the mechanics checks see when one coupling term is dropped: the Coriolis term
-    -4 I_x sin(gamma) cos(gamma) gammadot thetadot of the theta row removed (air off, k_s = 0,
-    rtol 1e-11). Returns the energy and angular-momentum drifts with and without it."""
+    r"""What the mechanics checks see when one coupling term is dropped: the Coriolis term
+    :math:`-4 I_x \sin(\gamma) \cos(\gamma) \dot\gamma \dot\theta` of the :math:`\theta` row removed
+    (air off, :math:`k_s = 0`, rtol 1e-11). Returns the energy and angular-momentum drifts with and
+    without it."""
 
     w = designs.Wing(family, ratio, no_damping_paper())
     p = coupled.params(w, air=False)
@@ -297,8 +300,8 @@ def dropped_coupling_drift(family: str = "flexible_base", ratio: float = 0.6) ->
 @persistent
 def softened_hinge(family: str = "flexible_base", ratios=(0.5, 0.8),
                    factors=(1.0, 0.1, 0.01, 0.001)):
-    """Both models with the hinge stiffness divided by up to 1000: does the hinge fold, and
-    how far does it swing (largest abs(gamma) over the whole flight, deg)?"""
+    r"""Both models with the hinge stiffness divided by up to 1000: does the hinge fold, and
+    how far does it swing (largest :math:`\lvert \gamma\rvert` over the whole flight, deg)?"""
     rows = []
     for r in ratios:
         for k in factors:
@@ -341,16 +344,18 @@ def range_ratio_between_models(family: str, ratio: float) -> float:
 
 
 def fold_causes(family: str = "flexible_base") -> pd.DataFrame:
-    """The two candidate causes of the fold that the coupled model removes, at every L_r/L the
-    decoupled derived-terms model folds at. The hinge diverges when its net stiffness
-    K - C Omega^2 turns negative; the columns are the margins K / (C Omega^2) (< 1: folds):
+    r"""The two candidate causes of the fold that the coupled model removes, at every :math:`L_r/L`
+    the decoupled derived-terms model folds at. The hinge diverges when its net stiffness
+    :math:`K - C \Omega^2` turns negative; the columns are the margins :math:`K / (C \Omega^2)` (<
+    1: folds):
 
-    * ``derived``: C = I_x (hinge on the spin axis), Omega the control's peak tumbling rate,
-      the rate reached in the transient in which the decoupled wings fold;
-    * ``slowed tumbling``: C = I_x, Omega the coupled model's own peak tumbling rate (what the
-      panes' inertia acting back on the body does to the tumbling alone);
-    * ``centre of mass``: C = I_x - 2 S^2/m (the centrifugal field about the spin axis through
-      G), Omega the control's peak rate (the static centre-of-mass kinematics alone);
+    * ``derived``: :math:`C = I_x` (hinge on the spin axis), :math:`\Omega` the control's peak
+      tumbling rate, the rate reached in the transient in which the decoupled wings fold;
+    * ``slowed tumbling``: :math:`C = I_x`, :math:`\Omega` the coupled model's own peak tumbling
+      rate (what the panes' inertia acting back on the body does to the tumbling alone);
+    * ``centre of mass``: :math:`C = I_x - 2 S^2/m` (the centrifugal field about the spin axis
+      through G), :math:`\Omega` the control's peak rate (the static centre-of-mass kinematics
+      alone);
 
     and whether the flight of the one-way ``centre-of-mass`` variant
     (``articulated.HINGE_TERMS``) folds (the dynamic check of the last column)."""

@@ -1,11 +1,11 @@
-"""The detectors that read a chordwise flight, and how much they decide.
+r"""The detectors that read a chordwise flight, and how much they decide.
 
 Two readings of a simulated flight turn a trajectory into the numbers the chordwise claims
 compare:
 
 * the **transient duration** (main text: "the time needed for the wing to reach a phase-average
   value within 2° of the terminal descent angle"): flexwing slides a phase-locked window of
-  ``window`` half-turns along the flight, beta_n(t) = the descent angle over the ``window``
+  ``window`` half-turns along the flight, :math:`\beta_n(t)` = the descent angle over the ``window``
   half-turns ending at t, and takes the time it enters the ``band`` around the terminal angle:
   the *last* entry (it stays inside for good, flexwing's reading) or the *first* one. The paper
   states the band (2°) and "phase-average"; the window and which entry are flexwing's choices.
@@ -53,8 +53,8 @@ def column(band: float, window: int, entry: str) -> str:
 
 @persistent
 def chordwise_detectors(family: str):
-    """One row per design of ``CHORDWISE_GRID``: W_r/W, I*, the half-turns the long fall turns
-    through, the terminal angle, whether the last half-turn settles in the 2° band, and the
+    r"""One row per design of ``CHORDWISE_GRID``: :math:`W_r/W`, I*, the half-turns the long fall
+    turns through, the terminal angle, whether the last half-turn settles in the 2° band, and the
     transient (s) under every (band, window, entry) setting (NaN where that detector finds no
     entry)."""
     rows = []

@@ -50,37 +50,39 @@ def long_flight(family: str = "control", ratio: float = 1.0, form: str | None = 
 @functools.cache
 def terminal_state(family: str = "control", ratio: float = 1.0, form: str | None = None,
                    paper: Paper = PAPER) -> dict:
-    """Terminal beta (deg), V, Omega, St of a design under the rigid model."""
+    r"""Terminal :math:`\beta` (deg), V, :math:`\Omega`, St of a design under the rigid model."""
     f = long_flight(family, ratio, form, paper)
     return metrics.terminal(f.df, f.wing.W, f.wing.V_g)
 
 
 def chordwise_I_range(ratio_min: float = 0.05) -> float:
-    """I(thick edges) / I(thick middle) at the smallest W_r/W considered."""
+    r"""I(thick edges) / I(thick middle) at the smallest :math:`W_r/W` considered."""
     return designs.thick_edges(ratio_min).I / designs.thick_middle(ratio_min).I
 
 
 def moment_ratio(family: str, lam: float, paper: Paper = PAPER) -> float:
-    """M_aero/M_inertia of the scaling analysis at lambda = L_r/L (a = g)."""
+    r""":math:`M_{\text{aero}}/M_{\text{inertia}}` of the scaling analysis at
+    :math:`\lambda = L_r/L (a = g)`."""
     expr = scaling.moment_ratio(family)
     return scaling.evaluate(expr, paper, **{"lambda": lam})
 
 
 def moment_ratio_consistent(family: str, lam: float, paper: Paper = PAPER) -> float:
-    """M_aero/M_inertia with the self-consistent acceleration a = (p L W - m g)/m at
-    lambda = L_r/L (``scaling.derive_moment_ratio_consistent``; independent of the speed)."""
+    r""":math:`M_{\text{aero}}/M_{\text{inertia}}` with the self-consistent acceleration
+    :math:`a = (p L W - m g)/m` at :math:`\lambda = L_r/L`
+    (``scaling.derive_moment_ratio_consistent``; independent of the speed)."""
     expr = scaling.moment_ratio_consistent(family)
     return scaling.evaluate(expr, paper, **{"lambda": lam})
 
 
 def moment_ratio_extreme(family: str, which: str) -> float:
-    """min or max of M_aero/M_inertia over lambda in (0, 1]."""
+    r"""min or max of :math:`M_{\text{aero}}/M_{\text{inertia}}` over :math:`\lambda` in (0, 1]."""
     vals = [moment_ratio(family, i / 200) for i in range(1, 201)]
     return min(vals) if which == "min" else max(vals)
 
 
 def buckling_numbers(Omega: float | None = None, ratios=None, paper: Paper = PAPER) -> list:
-    """(F_c/F_e)^(1/4) for every flexible part of the spanwise families (rows of dicts)."""
+    r""":math:`(F_c/F_e)^{1/4}` for every flexible part of the spanwise families (rows of dicts)."""
     Omega = paper.scaling.Omega_max if Omega is None else Omega
     ratios = ratios or designs.TABLE1_SPANWISE_RATIOS
     expr = scaling.buckling_number()
@@ -98,11 +100,13 @@ def buckling_numbers(Omega: float | None = None, ratios=None, paper: Paper = PAP
 
 def divergence_ratio(family: str = "flexible_base", Omega: float | None = None,
                      stiffness_factor: float = 1, paper: Paper = PAPER) -> float:
-    """L_r/L below which the buckling number N_b at Omega exceeds the hinge model's own
-    divergence threshold N_c (``scaling.divergence_threshold``): the wings that fold.
+    r""":math:`L_r/L` below which the buckling number :math:`N_b` at :math:`\Omega` exceeds the
+    hinge model's own divergence threshold :math:`N_c` (``scaling.divergence_threshold``): the wings
+    that fold.
 
-    Omega defaults to the top of the measured range. Returns 0 when no ratio in (0, 1) folds.
-    ``stiffness_factor`` = 2 is a flexible base whose halves are cantilevers of L_f/2.
+    :math:`\Omega` defaults to the top of the measured range. Returns 0 when no ratio in (0, 1)
+    folds. ``stiffness_factor`` = 2 is a flexible base whose halves are cantilevers of
+    :math:`L_f/2`.
     """
 
     Omega = paper.scaling.Omega_max if Omega is None else Omega
@@ -133,7 +137,7 @@ def degrees(x: float) -> float:
 
 
 def K_table_ratio(family: str) -> float:
-    """Model-table K over the derived 4 E J / L_hat, with L_hat of ``family``."""
+    r"""Model-table K over the derived :math:`4 E J / \hat L`, with :math:`\hat L` of ``family``."""
     K_derived = scaling.derive_hinge_stiffness().result
     L_hat = scaling.L_f / 2 if family == "flexible_tips" else scaling.L_f
     table = {"flexible_tips": 8, "flexible_base": 4}[family] * scaling.E * scaling.J / scaling.L_f
@@ -142,7 +146,8 @@ def K_table_ratio(family: str) -> float:
 
 
 def rigid_summary(paper: Paper = PAPER, form: str | None = None) -> dict:
-    """Terminal beta, V, Omega, St, range and peak acceleration of the control wing."""
+    r"""Terminal :math:`\beta`, V, :math:`\Omega`, St, range and peak acceleration of the control
+    wing."""
     term = terminal_state("control", 1.0, form, paper)
     f = control_flight(form, paper)
     return {**{k: term[k] for k in ("beta", "V", "Omega", "St")}, "range": f.range,
@@ -154,7 +159,8 @@ SENSITIVITY_PARAMETERS = ("C_L", "C_R", "C_D", "e", "mu")
 
 @persistent
 def sensitivity(change: float = 0.2):
-    """beta, V, Omega, range of the control wing with each parameter changed by +-change."""
+    r""":math:`\beta`, V, :math:`\Omega`, range of the control wing with each parameter changed by
+    +-change."""
 
     rows = [{"parameter": "baseline", "change": 0.0, **rigid_summary()}]
     for name in SENSITIVITY_PARAMETERS:
@@ -217,7 +223,7 @@ def max_range_ratio(families=designs.SPANWISE, hinge_terms: str = articulated.PA
 
 
 def best_ratio(family: str, hinge_terms: str = articulated.PAPER_MODEL) -> float:
-    """L_r/L of the longest flight of ``family`` (ties broken towards the stiffer wing)."""
+    r""":math:`L_r/L` of the longest flight of ``family`` (ties broken towards the stiffer wing)."""
     df = spanwise_sweep(family, hinge_terms)
     df = df[df["status"] == "ok"]
     top = df["range"].max()
@@ -237,12 +243,12 @@ def folded_fraction(family: str, hinge_terms: str = articulated.PAPER_MODEL) -> 
 
 
 def max_simulated_buckling_number(hinge_terms: str = articulated.PAPER_MODEL) -> float:
-    """(F_c/F_e)^(1/4) with each design's own peak simulated tumbling rate, maximised."""
+    r""":math:`(F_c/F_e)^{1/4}` with each design's own peak simulated tumbling rate, maximised."""
     return max_buckling_over({fam: spanwise_sweep(fam, hinge_terms) for fam in designs.SPANWISE})
 
 
 def max_buckling_over(sweeps: dict) -> float:
-    """(F_c/F_e)^(1/4) with each flying design's own peak tumbling rate, maximised over the
+    r""":math:`(F_c/F_e)^{1/4}` with each flying design's own peak tumbling rate, maximised over the
     spanwise ``sweeps`` ({family: sweep table} of any model)."""
     expr = scaling.buckling_number()
     best = 0.0
@@ -255,7 +261,7 @@ def max_buckling_over(sweeps: dict) -> float:
 
 def fold_threshold(family: str = "flexible_base",
                    hinge_terms: str = articulated.PAPER_MODEL) -> float:
-    """Largest L_r/L of the sweep whose hinge folds (the model leaves its range)."""
+    r"""Largest :math:`L_r/L` of the sweep whose hinge folds (the model leaves its range)."""
     df = spanwise_sweep(family, hinge_terms)
     bad = df[df["status"] != "ok"]
     return float(bad["ratio"].max()) if len(bad) else 0.0
@@ -268,7 +274,7 @@ def spanwise_flight(family: str, ratio: float, hinge_terms: str = articulated.PA
 
 
 def most_flexible_flying(family: str, hinge_terms: str = articulated.PAPER_MODEL) -> float:
-    """Smallest L_r/L of the sweep that flies to the ground."""
+    r"""Smallest :math:`L_r/L` of the sweep that flies to the ground."""
     df = spanwise_sweep(family, hinge_terms)
     return float(df[df["status"] == "ok"]["ratio"].min())
 
@@ -332,7 +338,8 @@ def chordwise_beta_mean() -> float:
 
 
 def range_inertia_rank_correlation(family: str) -> float:
-    """Spearman rank correlation of range against I/(rho L W^4) over a chordwise family."""
+    r"""Spearman rank correlation of range against :math:`I/(\rho L W^4)` over a chordwise
+    family."""
 
     df = chordwise_sweep(family)
     df = df[df["status"] == "ok"]
@@ -340,7 +347,8 @@ def range_inertia_rank_correlation(family: str) -> float:
 
 
 def thick_edges_drop_ratio(split: float = 0.4) -> float:
-    """Mean abs(d range / d(W_r/W)) of the thick-edge wings below ``split`` over that above."""
+    r"""Mean :math:`\lvert d\,\text{range} / d(W_r/W)\rvert` of the thick-edge wings below ``split``
+    over that above."""
 
     df = chordwise_sweep("thick_edges")
     r, x = df["range"].to_numpy(), df["ratio"].to_numpy()
@@ -350,15 +358,17 @@ def thick_edges_drop_ratio(split: float = 0.4) -> float:
 
 
 def transient_knee() -> dict:
-    """Fit tau = max(tau_0, k I*) to the simulated transients; the knee is tau_0 / k."""
+    r"""Fit :math:`\tau` = max(:math:`\tau_0`, k I*) to the simulated transients; the knee is
+    :math:`\tau_0 / k`."""
     fit = transient_fit(chordwise_tumbling())
     del fit["n"]
     return fit
 
 
 def transient_fit(df) -> dict:
-    """Fit tau = max(tau_0, k I*) to the tumbling rows (status "ok") of a chordwise table:
-    tau_0, k, the knee tau_0 / k and n, the number of rows fitted."""
+    r"""Fit :math:`\tau` = max(:math:`\tau_0`, k I*) to the tumbling rows (status "ok") of a
+    chordwise table: :math:`\tau_0`, k, the knee :math:`\tau_0 / k` and n, the number of rows
+    fitted."""
 
     d = df[df["status"] == "ok"]
     x, y = d["I_star"].to_numpy(), d["transient"].to_numpy()
@@ -388,7 +398,8 @@ def chordwise_flight(family: str, ratio: float):
 
 @persistent
 def design_map():
-    """Range over (L_r/L, W_r/W) in ``MAP_GRID`` x ``MAP_GRID``: tips flexible, middle thick."""
+    r"""Range over :math:`(L_r/L, W_r/W)` in ``MAP_GRID`` x ``MAP_GRID``: tips flexible, middle
+    thick."""
 
     return sweeps.design_map(MAP_GRID, MAP_GRID)
 
@@ -412,8 +423,8 @@ OSCILLOGRAM_ZETA0 = 15e-3  # m, their initial tip deflection
 
 def bent_wing_forces(ratio: float = 0.5, alpha_deg: float = 30.0, V: float = 1.8,
                      gammas_deg=(-30, -20, -10, 0, 10, 20, 30)):
-    """Quasi-steady drag and lift of a tip-flexible wing held at angle of attack alpha in a
-    wind V, with its tips deflected by gamma (no motion): what planform reduction and
+    r"""Quasi-steady drag and lift of a tip-flexible wing held at angle of attack :math:`\alpha` in
+    a wind V, with its tips deflected by :math:`\gamma` (no motion): what planform reduction and
     reconfiguration do in the model."""
 
     wing = designs.flexible_tips(ratio)
@@ -437,16 +448,16 @@ def bent_wing_forces(ratio: float = 0.5, alpha_deg: float = 30.0, V: float = 1.8
 
 # ------------------------------------------- a referee's questions: buckling, the hinge as flown
 def I_star_other_axis(wing) -> float:
-    """I/(rho L W^4) with I about the *chordwise* axis through the centre, integral y^2 dm
-    (y along the span): the candidate reading of the paper's tabulated 3.60. For the control
-    it is m L^2 / 12 / (rho L W^4)."""
+    r""":math:`I/(\rho L W^4)` with I about the *chordwise* axis through the centre, integral
+    :math:`y^2 dm` (y along the span): the candidate reading of the paper's tabulated 3.60. For the
+    control it is :math:`m L^2 / 12 / (\rho L W^4)`."""
     sigma = wing.rho_eff * wing.W
     I_y = sigma * sum(t * (b**3 - a**3) / 3 for a, b, t in wing.span_profile())
     return I_y / (wing.paper.materials.rho * wing.L * wing.W**4)
 
 
 def I_star_candidate(paper: Paper = PAPER) -> dict:
-    """Test the candidate 3.60 = m L^2 / (12 rho L W^4) (the moment about the other axis).
+    r"""Test the candidate :math:`3.60 = m L^2 / (12 \rho L W^4)` (the moment about the other axis).
 
     Returns the candidate's value for the control at the measured mass, the mass that would give
     the tabulated value exactly, whether that mass lies in the stated m = 1.30 +- 0.05 g, and
@@ -474,14 +485,14 @@ def I_star_candidate(paper: Paper = PAPER) -> dict:
 @functools.cache
 @persistent
 def release_angle_readings() -> dict:
-    """Two readings of the quoted descent angles, tested against the model's control wing.
+    r"""Two readings of the quoted descent angles, tested against the model's control wing.
 
-    Reading A: beta is the terminal glide angle (flexwing's reading), and the release height
-    is H = H_glide + d, d the drop before the glide (``release.release_height``). Reading B:
-    beta is the angle of the straight line from release to landing, so H = x tan(beta)
-    exactly, H = H_glide.
+    Reading A: :math:`\beta` is the terminal glide angle (flexwing's reading), and the release
+    height is H = H_glide + d, d the drop before the glide (``release.release_height``). Reading B:
+    :math:`\beta` is the angle of the straight line from release to landing, so
+    :math:`H = x \tan(\beta)` exactly, H = H_glide.
 
-    Both fit the four quoted pairs equally (x tan(beta) agree to 4 %); what tells them apart
+    Both fit the four quoted pairs equally (:math:`x \tan\beta` agree to 4 %); what tells them apart
     is what each implies. Under (A) the model's glide angle is compared with the quoted 43 deg;
     under (B) the model's release-to-landing angle from H_glide is, and (B) also implies a glide
     angle atan((H_glide - d) / x) for the control's quoted range x.
@@ -502,8 +513,8 @@ def release_angle_readings() -> dict:
 
 
 def range_cliff(family: str = "flexible_tips", hinge_terms: str = articulated.PAPER_MODEL) -> dict:
-    """The largest fall of range between neighbouring L_r/L of the sweep (flights that land):
-    ``ratio_hi``/``range_hi`` above it, ``ratio_lo``/``range_lo`` below it."""
+    r"""The largest fall of range between neighbouring :math:`L_r/L` of the sweep (flights that
+    land): ``ratio_hi``/``range_hi`` above it, ``ratio_lo``/``range_lo`` below it."""
     df = spanwise_sweep(family, hinge_terms)
     ok = df[df["status"] == "ok"].sort_values("ratio")
     r, x = ok["range"].to_numpy(), ok["ratio"].to_numpy()
@@ -513,8 +524,8 @@ def range_cliff(family: str = "flexible_tips", hinge_terms: str = articulated.PA
 
 
 def upward_base_deflection(hinge_terms: str = articulated.PAPER_MODEL) -> dict:
-    """Flexible-base wings that fly with a mean lab deflection pointing up (a cup, against the
-    scaling law): the L_r/L span and the largest mean deflection (deg)."""
+    r"""Flexible-base wings that fly with a mean lab deflection pointing up (a cup, against the
+    scaling law): the :math:`L_r/L` span and the largest mean deflection (deg)."""
     df = spanwise_sweep("flexible_base", hinge_terms)
     ok = df[(df["status"] == "ok") & (df["ratio"] < 1)]
     up = ok[ok["deflection"] > 0]
@@ -552,13 +563,13 @@ def _concat_unique(*frames):
 
 
 def transient_summary() -> dict:
-    """What the simulated transients of the chordwise sweep show, in the detector's own unit.
+    r"""What the simulated transients of the chordwise sweep show, in the detector's own unit.
 
     The transient (``metrics.transient_duration`` on each flight) is interpolated within a
     sliding one-half-turn window, so it is not quantised in half-turns; it can still jump
     between neighbouring designs where the settling angle grazes the 2 deg band. Returns the
-    half-turn pi / Omega at the control's terminal rate, the smallest and largest such jump
-    between neighbouring designs of a family (in half-turns), the least-squares slope of the
+    half-turn :math:`\pi / \Omega` at the control's terminal rate, the smallest and largest such
+    jump between neighbouring designs of a family (in half-turns), the least-squares slope of the
     thick-edge transients against I*, and the span of the thick-middle transients over the
     wings that fly at least as far as the control (lighter ones wander near the flutter-tumble
     boundary before they settle).

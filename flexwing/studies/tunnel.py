@@ -1,22 +1,23 @@
 r"""Wind-tunnel data and the tip-flutter extension of the articulated model.
 
 The paper's wind tunnel (supplement, "Low-speed wind tunnel"; main text, "Flutter-induced
-drag reduction") measures the circulation Gamma of the tip vortex of half-wings held at an
-angle of attack alpha = 9-24 deg. With weak flutter (V = 1 m/s) the data collapse on the
-master curve Gamma / (V W) = 0.88 sin(alpha); with strong flutter (V = 2 m/s) they lie 10-30 %
-below it. Only these quoted numbers are used; no measured point is drawn.
+drag reduction") measures the circulation :math:`\Gamma` of the tip vortex of half-wings held at an
+angle of attack :math:`\alpha = 9-24^\circ`. With weak flutter (V = 1 m/s) the data collapse on the
+master curve :math:`\Gamma / (V W) = 0.88 \sin(\alpha)`; with strong flutter (V = 2 m/s) they lie
+10-30 % below it. Only these quoted numbers are used; no measured point is drawn.
 
 Model extension (flexwing's, beyond the paper). Induced drag grows as the square of the
 circulation. flexwing assumes:
 
-1. the rigid-wing fit already contains the rigid wing's induced drag, c_Di = c_L^2 / (pi AR),
-   AR = L / W (elliptic loading);
+1. the rigid-wing fit already contains the rigid wing's induced drag,
+   :math:`c_{Di} = c_L^2 / (\pi \mathrm{AR})`, AR = L / W (elliptic loading);
 2. tip flutter of amplitude A reduces the tip circulation by a deficit
-   d(A) = d_max min(1, A / A_max), with d_max = 30 % (the largest deficit quoted) reached at
-   A_max = 30 mm (the top of the quoted flutter range at V = 2 m/s);
+   :math:`d(A) = d_{\text{max}}` min(1, :math:`A / A_{\text{max}}`), with
+   :math:`d_{\text{max}} = 30` % (the largest deficit quoted) reached at :math:`A_{\text{max}} = 30`
+   mm (the top of the quoted flutter range at V = 2 m/s);
 3. the induced drag of every section then falls by 1 - (1 - d)^2;
-4. A is the tip-deflection amplitude L_f/2 abs(sin gamma) of the same design flown without the
-   extension (one pass, so the drag change does not feed back on the flutter).
+4. A is the tip-deflection amplitude :math:`L_f/2 \lvert \sin \gamma\rvert` of the same design flown
+   without the extension (one pass, so the drag change does not feed back on the flutter).
 
 Nothing in the extension is fitted to flight data.
 """
@@ -39,7 +40,7 @@ MASTER_SLOPE_KEY = "tunnel.master"
 
 
 def master_curve(alpha):
-    """Gamma / (V W) = 0.88 sin(alpha) (alpha in rad)."""
+    r""":math:`\Gamma / (V W) = 0.88 \sin(\alpha)` (:math:`\alpha` in rad)."""
     return quoted.value(MASTER_SLOPE_KEY) * np.sin(alpha)
 
 
@@ -66,7 +67,7 @@ def reynolds_table(paper: Paper = PAPER) -> list[dict]:
 
 
 def circulation_deficit(amplitude: float) -> float:
-    """d(A) = d_max min(1, A / A_max) (assumption 2)."""
+    r""":math:`d(A) = d_{\text{max}}` min(1, :math:`A / A_{\text{max}}`) (assumption 2)."""
     d_max = deficit_band()[1]
     A_max = quoted.value("tunnel.flutter_range")[1] * 1e-3
     if not (math.isfinite(amplitude) and amplitude >= 0):
@@ -80,7 +81,8 @@ def induced_drag_cut(amplitude: float) -> float:
 
 
 def tip_amplitude(flight) -> float:
-    """Tip-deflection amplitude L_f/2 abs(sin gamma) over the second half of a flight (m)."""
+    r"""Tip-deflection amplitude :math:`L_f/2 \lvert \sin \gamma\rvert` over the second half of a
+    flight (m)."""
     df = flight.df
     late = df["t"] >= df["t"].iloc[-1] / 2
     return float(flight.wing.L_f / 2 * np.abs(np.sin(df["gamma"][late])).max())
@@ -114,11 +116,12 @@ def flutter_extension_best_gain() -> float:
 
 
 def flutter_extension_bounds(ratio: float = 0.75) -> dict:
-    """What the tip-flutter extension can do at most, and what its lift-holding assumption
+    r"""What the tip-flutter extension can do at most, and what its lift-holding assumption
     leaves out, for the tip-flexible wing at ``ratio`` (flights from H, articulated model).
 
-    * ``c_Di_max``: the largest elliptic induced-drag coefficient c_L^2/(pi AR) of the fitted
-      lift curve, against the broadside C_D: the whole term the extension can remove;
+    * ``c_Di_max``: the largest elliptic induced-drag coefficient :math:`c_L^2/(\pi \mathrm{AR})` of
+      the fitted lift curve, against the broadside :math:`C_D`: the whole term the extension can
+      remove;
     * ``range_no_induced``: the range with (almost) all of it removed and the lift held;
     * ``range_lift_cut``: the range when the largest quoted circulation deficit d also removes
       the fraction d of the lift (tip-vortex circulation = bound circulation), induced drag
