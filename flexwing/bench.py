@@ -157,6 +157,7 @@ def calibration_rows() -> list:
     length and its effective samples."""
     import numpy as np
 
+    from flexwing.registry import checks
     from flexwing.studies import added_mass, bands
     from flexwing.studies import calibration as cal
 
@@ -177,6 +178,8 @@ def calibration_rows() -> list:
             tv = once(cal.variants)
             tb = {k: once(lambda k=k: bands.flights(k)) for k in ("spanwise", "chordwise")}
             nb = {k: len(bands.flights(k)) for k in tb}
+            checks._draw_tables.cache_clear()
+            tt = once(lambda: [checks.band_95(r) for r in checks.DRAW_MEASURES])
             tr = once(added_mass.refit)
             refit = added_mass.refit()
             tf = once(added_mass.refit_flights)
@@ -208,10 +211,13 @@ def calibration_rows() -> list:
                 f"{n_flown / max(t_k[1], 1e-9):.0f} per CPU second)")
         rows.append(entry(f"calibration: {k} band sweeps (Fig. {fig}), all cores", t_k, None,
                           note=note))
-    total = tc[0] + tp[0] + tv[0] + sum(t[0] for t in tb.values())
+    rows.append(entry("calibration: trend rows' bands from the band flights (no flight)", tt,
+                      None, note=f"{len(checks.DRAW_MEASURES)} measurement rows, "
+                                 f"{cal.N_DRAWS} draws each"))
+    total = tc[0] + tp[0] + tv[0] + sum(t[0] for t in tb.values()) + tt[0]
     rows.append(entry("calibration and bands together (cold book's added time)",
-                      (total, tc[1] + tp[1] + tv[1] + sum(t[1] for t in tb.values())), None,
-                      note="budget of #24: <= 30 s on 2 cores"))
+                      (total, tc[1] + tp[1] + tv[1] + sum(t[1] for t in tb.values()) + tt[1]),
+                      None, note="budget of #24: <= 30 s on 2 cores"))
     n_r = len(refit["design"]) + cal.N_DRAWS
     rs = refit["summary"]
     rows.append(entry("added-mass refit: design flights, chains, flown draws, all cores", tr,

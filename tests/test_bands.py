@@ -119,3 +119,109 @@ def test_band_figures_follow_the_house_style():
                                                    band=b["transient"]))
     with pytest.raises(ValueError, match="band is missing the columns"):
         figures.range_vs_inertia(df, band=b["range"].drop(columns=["low"]))
+
+
+# ------------------------------------------- the 95 % band of every measurement row's measure
+def _committed():
+    from flexwing.registry import claims
+
+    return pd.read_csv(claims.SCORECARD, dtype=str, keep_default_na=False)
+
+
+def test_every_measurement_row_has_a_band_or_says_why():
+    from flexwing.registry import claims
+
+    sc = _committed()
+    assert claims.missing_bands(sc) == []
+    meas = sc[sc["kind"] == "measurement"]
+    assert len(meas) >= 40
+    banded = meas[meas["pi95 low"] != ""]
+    assert banded["verdict 95%"].isin(["consistent at 95 %", "inconsistent at 95 %"]).all()
+    assert (meas.loc[meas["pi95 low"] == "", "no band (why)"].str.len() > 20).all()
+    # the rows of other kinds carry neither
+    other = sc[sc["kind"] != "measurement"]
+    assert (other["pi95 low"] == "").all() and (other["no band (why)"] == "").all()
+
+
+def test_missing_band_test_can_fail():
+    from flexwing.registry import claims
+
+    sc = _committed()
+    i = sc.index[(sc["kind"] == "measurement") & (sc["pi95 low"] == "")][0]
+    j = sc.index[(sc["kind"] == "measurement") & (sc["pi95 low"] != "")][0]
+    bad = sc.copy()
+    bad.loc[i, "no band (why)"] = ""            # neither a band nor a reason
+    bad.loc[j, "no band (why)"] = "a reason"    # both
+    found = dict(claims.missing_bands(bad))
+    assert set(found) == {sc.loc[i, "id"], sc.loc[j, "id"]}
+    assert claims.missing_bands(sc.drop(columns="no band (why)")) == [
+        ("(table)", "no column 'no band (why)'")]
+
+
+def test_a_row_with_a_band_cannot_also_give_a_reason():
+    from dataclasses import replace
+
+    from flexwing.registry import claims
+
+    c = replace(claims.get("chord.edges_worse"), no_band="a reason")
+    with pytest.raises(ValueError, match="gives no no_band reason"):
+        claims._check(c)
+    with pytest.raises(ValueError, match="for kind 'measurement' rows"):
+        claims._check(replace(claims.get("design.mass"), no_band="a reason"))
+
+
+def test_draw_measures_are_the_rows_own_measures():
+    """Each trend row's measure of one draw's flights is the registry row's own computation:
+    applied to the paper-coefficient sweeps (the book's lines), it gives the row's point value."""
+    from flexwing import studies
+    from flexwing.paper import designs
+
+    span = pd.concat([studies.paper.spanwise_sweep(f) for f in designs.SPANWISE],
+                     ignore_index=True)
+    chord = pd.concat([studies.paper.chordwise_sweep(f) for f in designs.CHORDWISE],
+                      ignore_index=True)
+    point = {"flight.improvement": checks.best_tip_gain(), "flight.window":
+             checks.window_fraction(), "flight.optimum": checks.optimum_ratio(),
+             "span.base_worse": checks.base_best_range_ratio(),
+             "span.widest_steeper": checks.widest_beta_excess(),
+             "chord.beta_equal": checks.chordwise_beta_spread(),
+             "chord.beta_value": checks.chordwise_beta_mean(),
+             "chord.monotonic_edges": checks.chordwise_counter_step("thick_edges"),
+             "chord.monotonic_middle": checks.chordwise_counter_step("thick_middle"),
+             "chord.edges_worse": checks.chordwise_range_vs_control("thick_edges", "max"),
+             "chord.middle_better": checks.chordwise_range_vs_control("thick_middle", "min"),
+             "chord.transient_edges": checks.chordwise_transient_vs_control("thick_edges", "min"),
+             "chord.transient_middle": checks.chordwise_transient_vs_control("thick_middle",
+                                                                             "max"),
+             "chord.sharp_drop": checks.chordwise_slope_ratio("thick_edges"),
+             "chord.sharp_transient": checks.chordwise_slope_ratio("thick_edges", "transient"),
+             "chord.gradual_middle": checks.chordwise_slope_ratio("thick_middle",
+                                                                  symmetric=True)}
+    assert set(point) == set(checks.DRAW_MEASURES)
+    for row, (kind, measure) in checks.DRAW_MEASURES.items():
+        v = measure(span if kind == "spanwise" else chord)
+        assert v == pytest.approx(point[row], rel=1e-3, abs=1e-3), row
+
+
+def test_band_is_the_quantiles_of_the_draws():
+    m = checks.draw_measures("chord.edges_worse")
+    assert len(m) == int((calibration.predictive()["weight"] > 0).sum())
+    lo, hi = checks.band_95("chord.edges_worse")
+    ok = m[np.isfinite(m["value"])]
+    assert ok["value"].min() - 1e-3 <= lo <= hi <= ok["value"].max() + 1e-3
+    with pytest.raises(ValueError, match="row_id"):
+        checks.draw_measures("design.mass")
+
+
+def test_band_verdict_of_a_bound_is_its_side():
+    from flexwing.registry import claims
+
+    c = claims.get("chord.edges_worse")  # "< 1": thick edges fly no farther than the control
+    lo, hi = claims.stated_interval(c)
+    assert lo == -math.inf and hi == pytest.approx(c.interval()[1]) and 1.0 <= hi < 1.05
+    assert claims.verdict_95(c, (0.9, 0.99)) == "consistent at 95 %"
+    assert claims.verdict_95(c, (hi + 0.01, 1.2)) == "inconsistent at 95 %"
+    s = claims.get("chord.monotonic_edges")  # a sign, banded by its counter-step
+    assert claims.stated_interval(s)[1] == pytest.approx(checks.range_noise_floor())
+    assert claims.verdict_95(s, (0.0, 0.01)) == "consistent at 95 %"
+    assert claims.verdict_95(s, (0.01, 0.02)) == "inconsistent at 95 %"

@@ -135,11 +135,13 @@ def test_tip_gain_is_the_flown_draws():
 
 # ------------------------------------------------------------------------ verdicts at 95 %
 def test_every_banded_row_is_a_measurement_with_a_verdict():
+    from flexwing.registry import checks
+
     banded = [c for c in claims.load() if c.predictive]
-    assert {c.id for c in banded} == set(cal.MEASUREMENT_ROWS)
+    assert {c.id for c in banded} == set(cal.MEASUREMENT_ROWS) | set(checks.DRAW_MEASURES)
     assert all(c.kind == "measurement" for c in banded)
     df = claims.evaluate(banded)
-    assert (df["pi95 low"] < df["pi95 high"]).all()
+    assert (df["pi95 low"] <= df["pi95 high"]).all()  # a trend may have one value per draw
     assert df["verdict 95%"].isin(["consistent at 95 %", "inconsistent at 95 %"]).all()
     other = claims.evaluate([claims.get("design.mass")])
     assert other["verdict 95%"].iloc[0] == ""

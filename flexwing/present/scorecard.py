@@ -286,12 +286,18 @@ def table_markdown(score: pd.DataFrame, roles=("claim",), see: bool = True,
             notes.append("tolerance " + _cell(tol))
         if row.get("tol_reason"):
             notes.append(_cell(row["tol_reason"]))
-        if row.get("sensitivity"):
-            notes.append("under the text's open choices: " + _cell(row["sensitivity"]))
+        for key in ("sensitivity", "posterior"):
+            if row.get(key):
+                notes.append(NOTE_LEADS[key] + _cell(row[key]))
         if row.get("readings"):
             notes.append("the text's readings: " + _cell(row["readings"]))
         if row["role"] == "claim" and row.get("threshold"):
             notes.append(_cell(threshold_words(row)))
+        band = band_words(row)
+        if band:
+            notes.append(_cell(f"{band}: {row.get('verdict 95%') or ''}".rstrip(": ")))
+        elif row.get("no band (why)"):
+            notes.append("no calibrated band, " + _cell(row["no band (why)"]))
         if row.get("paper's model"):
             pm = {"misses": "the paper's own model misses it",
                   "matches": "the paper's own model matches it",
@@ -515,10 +521,37 @@ def label_docs() -> dict[str, str]:
     return out
 
 
+def band_words(row) -> str:
+    """The calibrated 95 % band of a measurement row in words ("" when it has none): the
+    predictive interval of a measured number, or the band over the posterior draws of the
+    trend or comparison the row rests on (of its measure, for a sign claim)."""
+    lo, hi = row.get("pi95 low"), row.get("pi95 high")
+    if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in (lo, hi)):
+        return ""
+    of = " of its measure" if _band_of_measure(row["id"]) else ""
+    unit = "" if of else _unit(row["unit"])
+    return f"calibrated 95 % band{of} {_num(lo)}–{_num(hi)}{unit}"
+
+
+def _band_of_measure(row_id: str) -> bool:
+    try:
+        return _claims.get(row_id).predictive_claim is not None
+    except ValueError:  # a row the tests make, not in the registry
+        return False
+
+
+#: How a claim cell introduces each kind of note: a verdict's dependence on another choice
+#: (of the text's reading, the designs or the model), and the value under the calibrated
+#: posterior (its quantiles: an uncertainty, not a choice).
+NOTE_LEADS = {"sensitivity": "under another choice: ",
+              "posterior": "under the calibrated posterior: "}
+
+
 #: Columns of the evaluated registry shown inside the claim cell or not at all (the rest of
 #: the registry's columns, whatever they are, become columns of the tool).
 _FOLDED = {"id", "role", "origin", "section", "where", "quote", "paper", "unit", "flexwing",
-           "verdict", "factor", "difference", "tolerance", "tol_reason", "sensitivity", "audit",
+           "verdict", "factor", "difference", "tolerance", "tol_reason", "sensitivity",
+           "posterior", "audit",
            "computed by", "note", "part", "kind", "root", "measure", "compare", "threshold",
            "threshold source", "verdict at half", "verdict at double", "paper's model",
            "paper's model quote", "readings", "valid", "valid reason", "requires", "pi95 low",
@@ -564,7 +597,8 @@ def tool_frame(score: pd.DataFrame) -> pd.DataFrame:
         tol = str(row.get("tolerance") or "")
         if tol and not tol.startswith(_DEFAULT_TOLERANCES):
             notes.append("tolerance " + typeset_html(tol))
-        for key, lead in (("tol_reason", ""), ("sensitivity", "under the text's open choices: "),
+        for key, lead in (("tol_reason", ""), ("sensitivity", NOTE_LEADS["sensitivity"]),
+                          ("posterior", NOTE_LEADS["posterior"]),
                           ("readings", "the text's readings: "), ("valid reason", "")):
             if row.get(key):
                 notes.append(lead + typeset_html(str(row[key])))
@@ -580,9 +614,9 @@ def tool_frame(score: pd.DataFrame) -> pd.DataFrame:
             notes.append(html.escape(pm + (f" ('{q}')" if q else "")))
         if row["origin"] != "paper":
             notes.insert(0, f"flexwing's {html.escape(str(row['origin']))}")
-        lo, hi = row.get("pi95 low"), row.get("pi95 high")
-        if all(isinstance(v, (int, float)) and math.isfinite(v) for v in (lo, hi)):
-            flex += f" (95 % predictive interval {_num(lo)}–{_num(hi)}{unit})"
+        band = band_words(row)
+        if band:
+            flex += f" ({band})"
         factor, diff = row.get("factor"), row.get("difference")
         ratio = ""
         if row["verdict"] == "differs":

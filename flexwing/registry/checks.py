@@ -902,3 +902,166 @@ def band_trends(model: str = "rigid") -> pd.DataFrame:
                      ("reversed across the band" if share <= 1 - BAND_HOLDS
                       else "uncertain at 95 %")})
     return pd.DataFrame(rows)
+
+
+# -------------------------------------- the calibrated 95 % band of a trend or comparison row
+# A measurement row that rests on a trend or a comparison over the spanwise or chordwise designs
+# (a difference, ratio, slope ratio or counter-step) gets its band from the flights the
+# calibration's posterior draws already made for the figures' bands (studies.bands.flights): the
+# row's own measure, with its own criterion and the designs of the built range, computed on one
+# draw's flights at a time, against that draw's own control (its L_r/L = 1 or W_r/W = 1 wing,
+# flown from the same H). No flight is added. The band grid is coarser than the book's sweeps
+# (L_r/L and W_r/W in steps of 0.1; spanwise, each draw's L_r/L = 0.75 tip wing of
+# studies.calibration.predictive joins it, the paper's optimum), and the flights run at the
+# calibration's tolerance, so the point value (the paper's coefficients on the full grid) need
+# not lie inside the band. The band is the weighted 2.5-97.5 % quantiles of the measure over
+# the draws that give it a value (studies.calibration.rounded_quantiles: rounded to the digits
+# its bootstrap error supports); no measurement error is added: the measure is the model's.
+def _fam(t, family: str, below_one: bool = True) -> pd.DataFrame:
+    """The flown designs of ``family`` in one draw's table: status ok, built range, by ratio
+    (below 1 unless ``below_one`` is False: then the control, ratio 1, too)."""
+    d = t[(t["family"] == family) & (t["status"] == "ok") & criteria.built(t["ratio"])]
+    return (d[d["ratio"] < 1] if below_one else d).sort_values("ratio", kind="stable")
+
+
+def _gain(t) -> float:
+    return 100 * (float(_fam(t, "flexible_tips")["range"].max()) / _band_control(t) - 1)
+
+
+def _window(t) -> float:
+    d = _fam(t, "flexible_tips")
+    d = d[d["ratio"] >= window_low() - 1e-9]
+    g = d["range"] / _band_control(t)
+    return float(np.mean(g > 1 + criteria.OUTPERFORM_MARGIN)) if len(d) else math.nan
+
+
+def _optimum(t) -> float:
+    d = _fam(t, "flexible_tips")
+    r = np.append(d["ratio"].to_numpy(float), 1.0)
+    g = np.append(d["range"].to_numpy(float) / _band_control(t), 1.0)
+    return float(r[g >= g.max() - criteria.SAME_RANGE].max())
+
+
+def _widest_excess(t) -> float:
+    c = t[np.isclose(t["ratio"], 1.0) & (t["status"] == "ok")]["beta_flight"]
+    out = []
+    for fam in designs.SPANWISE:
+        d = _fam(t, fam)
+        d = d[d["beta_flight"].notna()]
+        if len(d):
+            out.append(float(d["beta_flight"].iloc[0]) - float(c.iloc[0]))
+    return min(out) if out and len(c) else math.nan
+
+
+def _chord_values(column: str, reduce):
+    def f(t):
+        v = np.concatenate([_fam(t, fam, False)[column].to_numpy(float)
+                            for fam in designs.CHORDWISE])
+        return float(reduce(v)) if len(v) else math.nan
+    return f
+
+
+def _chord_vs_control(family: str, column: str, which: str):
+    def f(t):
+        d = _fam(t, family, False)
+        c = d[np.isclose(d["ratio"], 1.0)][column]
+        v = d[d["ratio"] < 1][column] / float(c.iloc[0]) if len(c) else pd.Series(dtype=float)
+        return float(v.max() if which == "max" else v.min()) if len(v) else math.nan
+    return f
+
+
+def _chord_counter_step(family: str):
+    def f(t):
+        d = _fam(t, family, False)
+        return (criteria.counter_step(d["I_star"], d["range"] / _band_control(t), -1)
+                if len(d) >= 2 else math.nan)
+    return f
+
+
+def _chord_slope(family: str, column: str = "range", symmetric: bool = False):
+    def f(t):
+        d = _fam(t, family, False)
+        r = criteria.slope_ratio(d["ratio"], d[column], sharp_split())
+        return max(r, 1 / r) if symmetric else r
+    return f
+
+
+#: {row id: (kind of band sweep, the row's measure of one draw's table)}: every measurement row
+#: that rests on a trend or comparison over the band grid.
+DRAW_MEASURES = {
+    "flight.improvement": ("spanwise", _gain),
+    "flight.window": ("spanwise", _window),
+    "flight.optimum": ("spanwise", _optimum),
+    "span.base_worse": ("spanwise", _best_over_control("flexible_base")),
+    "span.widest_steeper": ("spanwise", _widest_excess),
+    "chord.beta_equal": ("chordwise", _chord_values("beta", np.ptp)),
+    "chord.beta_value": ("chordwise", _chord_values("beta", np.mean)),
+    "chord.monotonic_edges": ("chordwise", _chord_counter_step("thick_edges")),
+    "chord.monotonic_middle": ("chordwise", _chord_counter_step("thick_middle")),
+    "chord.edges_worse": ("chordwise", _best_over_control("thick_edges")),
+    "chord.middle_better": ("chordwise", _worst_over_control("thick_middle")),
+    "chord.transient_edges": ("chordwise", _chord_vs_control("thick_edges", "transient", "min")),
+    "chord.transient_middle": ("chordwise",
+                               _chord_vs_control("thick_middle", "transient", "max")),
+    "chord.sharp_drop": ("chordwise", _chord_slope("thick_edges")),
+    "chord.sharp_transient": ("chordwise", _chord_slope("thick_edges", "transient")),
+    "chord.gradual_middle": ("chordwise", _chord_slope("thick_middle", symmetric=True)),
+}
+
+
+@functools.cache
+def _draw_tables(kind: str) -> tuple:
+    """((draw, weight, table), ...) of the band flights of ``kind``, one table per flown draw;
+    spanwise, with the draw's L_r/L = 0.75 tip wing of ``calibration.predictive`` added."""
+    from flexwing.studies import bands, calibration
+
+    fl = bands.flights(kind)
+    if kind == "spanwise":
+        pred = calibration.predictive()
+        extra = pd.DataFrame({
+            "draw": np.arange(len(pred)), "family": "flexible_tips",
+            "ratio": float(designs.OPTIMAL_TIPS),
+            "status": np.where(np.isfinite(pred["tips_range"].to_numpy(float)), "ok", "failed"),
+            "range": pred["tips_range"].to_numpy(float), "beta_flight": math.nan})
+        extra = extra[extra["draw"].isin(fl["draw"])]
+        on_grid = np.isclose(fl["ratio"], float(designs.OPTIMAL_TIPS)).any()
+        fl = fl if on_grid else pd.concat([fl, extra], ignore_index=True)
+    out = []
+    for d, t in fl.groupby("draw", sort=True):
+        w = float(t["weight"].max())
+        # every measure reads flown designs only, in order of the ratio
+        t = t[t["status"] == "ok"].sort_values(["family", "ratio"], kind="stable")
+        out.append((int(d), w, t.reset_index(drop=True)))
+    return tuple(out)
+
+
+def draw_measures(row_id: str) -> pd.DataFrame:
+    """The measure of row ``row_id`` (``DRAW_MEASURES``) under each flown posterior draw:
+    columns draw, weight, value (NaN where the draw's flights give none: too few designs fly)."""
+    validate.choice("row_id", row_id, tuple(DRAW_MEASURES))
+    kind, measure = DRAW_MEASURES[row_id]
+    rows = []
+    for d, w, t in _draw_tables(kind):
+        try:
+            v = float(measure(t))
+        except (ValueError, IndexError, ZeroDivisionError):  # too few flying designs
+            v = math.nan
+        rows.append({"draw": d, "weight": w, "value": v})
+    return pd.DataFrame(rows)
+
+
+def band_95(row_id: str) -> tuple[float, float]:
+    """The calibrated 95 % band of row ``row_id``'s measure: the weighted 2.5 and 97.5 %
+    quantiles over the flown posterior draws that give it a value, rounded to the digits their
+    bootstrap error supports. ValueError when less than ``bands.MIN_FLYING`` of the posterior
+    weight gives a value."""
+    from flexwing.studies import bands, calibration
+
+    m = draw_measures(row_id)
+    ok = np.isfinite(m["value"]) & (m["weight"] > 0)
+    share = float(m.loc[ok, "weight"].sum() / m["weight"].sum())
+    if share < bands.MIN_FLYING:
+        raise ValueError(f"row {row_id}: only {share:.0%} of the posterior weight gives its "
+                         f"measure a value (needs {bands.MIN_FLYING:.0%})")
+    lo, hi = calibration.rounded_quantiles(m["value"], m["weight"], (0.025, 0.975))
+    return float(lo), float(hi)

@@ -48,13 +48,23 @@ The rows live in ``data/claims.toml``, one ``[[claim]]`` table each::
                flexwing model represents it the verdict is "not testable with this model"
     valid      optional expression: True when the claim lies inside the model's validity
                (``valid_reason`` says what is checked); else "outside the model's validity"
-    predictive optional expression returning (low, high): the model's 95 % predictive interval
-               for a measurement row (written to the scorecard's pi95 columns)
+    predictive optional expression returning (low, high): the calibrated model's 95 % band for a
+               measurement row (written to the scorecard's pi95 columns): the predictive
+               interval of a measured number (``studies.calibration.predictive_95``), or the band
+               of a trend or comparison over the posterior draws' flights
+               (``checks.band_95``); judged by the one rule of :func:`verdict_95`
+    predictive_claim  optional expression returning (low, high): the values the paper's
+               statement allows in the band's quantity, for a row whose band is of its
+               ``measure`` rather than its value (a sign claim banded by its counter-step)
+    no_band    for a measurement row without ``predictive``: why it has no band (the scorecard's
+               "no band (why)" column; a test fails on a measurement row with neither)
     role       what the row is (below)
     compute    a Python expression, evaluated in a namespace holding flexwing's modules, whose
                value is flexwing's number in ``unit``; absent when the text alone cannot give it
     sensitivity  optional expression returning {choice: value}: the verdict's dependence on a
-               choice the text leaves open (shown next to the verdict)
+               choice the text or the model leaves open (shown next to the verdict)
+    posterior  optional expression returning {quantile: value}: the row's value under the
+               calibrated posterior (shown as such, not as a choice)
     audit      optional: the row records a place where the paper disagrees with itself
     note       optional: what the comparison means
 
@@ -248,9 +258,12 @@ class Claim:
     valid: str | None = None
     valid_reason: str = ""
     predictive: str | None = None
+    predictive_claim: str | None = None
+    no_band: str = ""
     role: str = "claim"
     compute: str | None = None
     sensitivity: str | None = None
+    posterior: str | None = None
     audit: str = ""
     note: str = ""
     printed: str | None = None  # the value as the paper prints it (for the implied tolerance)
@@ -462,8 +475,14 @@ def _check(c: Claim, roots: dict | None = None) -> None:
                 f"paper's own model gave for it, one of {PAPER_MODEL}")
         if c.paper_model != "not stated" and not c.paper_model_quote.strip():
             bad(f"paper_model = {c.paper_model!r} needs paper_model_quote")
+        if c.predictive is not None and c.no_band.strip():
+            bad("a row with a band (predictive) gives no no_band reason")
     elif c.paper_model:
         bad(f"paper_model is for kind 'measurement' rows, not kind {c.kind!r}")
+    if c.kind != "measurement" and (c.predictive is not None or c.no_band):
+        bad(f"predictive and no_band are for kind 'measurement' rows, not kind {c.kind!r}")
+    if c.predictive_claim is not None and (c.predictive is None or c.measure is None):
+        bad("predictive_claim is for a row whose band (predictive) is of its measure")
     if c.valid is not None and not c.valid_reason.strip():
         bad("valid needs valid_reason (what the check tests)")
     if c.requires:
@@ -565,6 +584,13 @@ def sensitivity(c: Claim) -> dict | None:
     return {k: float(v) for k, v in _eval(c.sensitivity).items()}
 
 
+def posterior(c: Claim) -> dict | None:
+    """{quantile: flexwing's value} under the calibrated posterior, for a row that gives them."""
+    if c.posterior is None:
+        return None
+    return {k: float(v) for k, v in _eval(c.posterior).items()}
+
+
 def readings(c: Claim) -> dict | None:
     """{reading: flexwing's value} for a row whose text admits several readings."""
     if c.readings is None:
@@ -584,11 +610,18 @@ def is_valid(c: Claim) -> bool | None:
 
 
 def predictive(c: Claim) -> tuple[float, float] | None:
-    """The model's 95 % predictive interval (low, high) for a measurement row, when given."""
+    """The calibrated model's 95 % band (low, high) for a measurement row, when given."""
     if c.predictive is None:
         return None
     lo, hi = _eval(c.predictive)
     return float(lo), float(hi)
+
+
+def no_band(c: Claim) -> str:
+    """Why a measurement row has no 95 % band ("" for a row with one, or not a measurement)."""
+    if c.kind != "measurement" or c.predictive is not None:
+        return ""
+    return c.no_band.strip()
 
 
 def testable(c: Claim) -> bool:
@@ -701,8 +734,9 @@ def _evaluate(claims) -> pd.DataFrame:
     words), quote, paper, unit, flexwing, measure, verdict, factor (flexwing / paper),
     difference (flexwing - paper), threshold, threshold source, verdict at half / double the
     threshold, paper's model (measurement rows), readings, pi95 low / high, tolerance (the rule
-    in words), tol_reason, sensitivity (the verdict under the text's open choices), audit,
-    computed by, note.
+    in words), tol_reason, sensitivity (the verdict under another choice of the text or the
+    model), posterior (the value's quantiles under the calibrated posterior), audit, computed
+    by, note, verdict 95% and no band (why) (measurement rows).
 
     A row exactly as the registry holds it is read from the evaluated registry; any other
     (a changed or new row, as the tests make) is evaluated here."""
@@ -712,7 +746,7 @@ def _evaluate(claims) -> pd.DataFrame:
 
 
 def _row(c: Claim) -> dict:
-    sens_text = read_text = ""
+    sens_text = read_text = post_text = ""
     val = meas = valid = None
     pi = None
     at = {}
@@ -724,6 +758,7 @@ def _row(c: Claim) -> dict:
         at = {k: verdict(c, val, s, reads, valid)[0] for k, s in THRESHOLD_SCALES.items()}
         meas = measure(c, val) if val is not None else None
         sens_text = _choices_text(sensitivity(c), c)
+        post_text = _choices_text(posterior(c), c)
         read_text = _choices_text(reads, c)
         pi = predictive(c)
         err = ""
@@ -742,25 +777,61 @@ def _row(c: Claim) -> dict:
         "valid reason": c.valid_reason, "requires": c.requires,
         "pi95 low": None if pi is None else pi[0], "pi95 high": None if pi is None else pi[1],
         "tolerance": c.tolerance_text() if c.role != "setting" else "",
-        "tol_reason": c.tol_reason, "sensitivity": sens_text, "audit": c.audit,
-        "computed by": c.compute or "", "note": err or c.note,
+        "tol_reason": c.tol_reason, "sensitivity": sens_text, "posterior": post_text,
+        "audit": c.audit, "computed by": c.compute or "", "note": err or c.note,
         "verdict 95%": "" if pi is None else verdict_95(c, pi),
+        "no band (why)": no_band(c),
     }
 
 
 def stated_interval(c: Claim) -> tuple[float, float]:
-    """The paper's number as an interval: its range; the band its wording gives ("of the order
-    of": a factor 3 either way); else the point value twice."""
-    if c.form == "range" or c.rule in ("order", "nearly_order"):
+    """The values the paper's statement allows, as an interval: its range; the band its wording
+    gives ("of the order of": a factor 3 either way); a bound (form upper / lower): the
+    half-line up to or from the bound as stated (``Claim.interval``); else (≈ a value, a
+    printed number, a count or a yes/no) the point value twice. A row whose band is of its
+    ``measure`` gives the measure's allowed values in ``predictive_claim`` instead."""
+    if c.predictive_claim is not None:
+        lo, hi = _eval(c.predictive_claim)
+        return float(lo), float(hi)
+    if c.form in ("range", "upper", "lower") or c.rule in ("order", "nearly_order"):
         return c.interval()
     return (c.value, c.value)
 
 
 def verdict_95(c: Claim, pi: tuple[float, float]) -> str:
-    """"consistent at 95 %" when the paper's number (:func:`stated_interval`) meets the 95 %
-    predictive interval ``pi`` of a measurement row, else "inconsistent at 95 %"."""
+    """The one rule of the second verdict of a measurement row: "consistent at 95 %" when the
+    calibrated model's 95 % band ``pi`` (the predictive interval of a measured number, or the
+    2.5-97.5 % quantiles over the posterior draws of the trend or comparison the row rests on)
+    meets the values the paper's statement allows (:func:`stated_interval`: its value, range,
+    or the side of its bound), else "inconsistent at 95 %"."""
     lo, hi = stated_interval(c)
     return "consistent at 95 %" if (pi[0] <= hi and lo <= pi[1]) else "inconsistent at 95 %"
+
+
+def missing_bands(df: pd.DataFrame) -> list[tuple[str, str]]:
+    """(id, what) for each measurement row of a scorecard table (the committed CSV read as text,
+    or :func:`scorecard_table`) that has neither a 95 % band with its verdict nor a reason in
+    "no band (why)", or has both, or a band without its verdict."""
+    cols = ("pi95 low", "pi95 high", "verdict 95%", "no band (why)")
+    absent = [col for col in cols if col not in df]
+    if absent:
+        return [("(table)", f"no column {col!r}") for col in absent]
+
+    def filled(v):
+        return not (v is None or (isinstance(v, float) and not math.isfinite(v))
+                    or not str(v).strip())
+
+    out = []
+    for _, r in df[df["kind"] == "measurement"].iterrows():
+        band = filled(r["pi95 low"]) and filled(r["pi95 high"])
+        why = filled(r["no band (why)"])
+        if not band and not why:
+            out.append((r["id"], "neither a 95 % band nor a reason for none"))
+        elif band and why:
+            out.append((r["id"], "a 95 % band and a reason for none"))
+        elif band and not filled(r["verdict 95%"]):
+            out.append((r["id"], "a 95 % band without its verdict"))
+    return out
 
 
 # ------------------------------------------------------------------ the paper's numbers
@@ -963,12 +1034,13 @@ def phrase(claim_id: str, if_true: str, if_false: str) -> str:
 # ------------------------------------------------------------------ the reviewed scorecard
 #: The committed scorecard's columns. The ones a claim row must fill (a test checks): kind,
 #: measure (unless it needs data), threshold, threshold source, the verdicts at half and
-#: double the threshold. pi95 low/high are filled for measurement rows with ``predictive``, and
-#: "verdict 95%" says whether the paper's number lies inside that interval.
+#: double the threshold. pi95 low/high are filled for measurement rows with ``predictive``,
+#: "verdict 95%" says whether the paper's statement meets that band (:func:`verdict_95`), and
+#: every other measurement row says in "no band (why)" why it has none (:func:`missing_bands`).
 SCORECARD_COLUMNS = ("id", "role", "kind", "root", "paper", "unit", "flexwing", "measure",
                      "compare", "threshold", "threshold source", "verdict", "verdict at half",
                      "verdict at double", "paper's model", "pi95 low", "pi95 high",
-                     "verdict 95%")
+                     "verdict 95%", "no band (why)")
 REQUIRED_COLUMNS = ("kind", "measure", "threshold", "threshold source", "verdict at half",
                     "verdict at double")
 
