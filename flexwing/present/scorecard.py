@@ -530,7 +530,7 @@ def band_words(row) -> str:
         return ""
     of = " of its measure" if _band_of_measure(row["id"]) else ""
     unit = "" if of else _unit(row["unit"])
-    return f"calibrated 95 % band{of} {_num(lo)}–{_num(hi)}{unit}"
+    return f"calibrated 95 % band{of} {_num(lo)} to {_num(hi)}{unit}"
 
 
 def _band_of_measure(row_id: str) -> bool:
@@ -616,7 +616,8 @@ def tool_frame(score: pd.DataFrame) -> pd.DataFrame:
             notes.insert(0, f"flexwing's {html.escape(str(row['origin']))}")
         band = band_words(row)
         if band:
-            flex += f" ({band})"
+            said = str(row.get("verdict 95%") or "").replace(" at 95 %", "")
+            flex += f" ({band}" + (f": {said}" if said else "") + ")"
         factor, diff = row.get("factor"), row.get("difference")
         ratio = ""
         if row["verdict"] == "differs":

@@ -758,7 +758,7 @@ def _row(c: Claim) -> dict:
         at = {k: verdict(c, val, s, reads, valid)[0] for k, s in THRESHOLD_SCALES.items()}
         meas = measure(c, val) if val is not None else None
         sens_text = _choices_text(sensitivity(c), c)
-        post_text = _choices_text(posterior(c), c)
+        post_text = "; ".join(f"{k}: {_sig(v)}" for k, v in (posterior(c) or {}).items())
         read_text = _choices_text(reads, c)
         pi = predictive(c)
         err = ""
