@@ -107,7 +107,7 @@ def _positive_int(name):
 
 def _parser() -> argparse.ArgumentParser:
     from flexwing.paper import designs
-    from flexwing.registry.claims import VERDICTS
+    from flexwing.registry.vocabulary import VERDICTS
 
     p = _Parser(prog="flexwing", formatter_class=argparse.RawDescriptionHelpFormatter,
                 description="flexwing: fly the paper wings of Vincent, Zheng, Costello & Kanso, "

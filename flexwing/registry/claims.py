@@ -135,27 +135,26 @@ from flexwing.models import aero, stiffness
 from flexwing.paper import designs, quoted
 from flexwing.paper.constants import PAPER
 from flexwing.registry import checks, criteria
+from flexwing.registry.vocabulary import (
+    AMBIGUOUS,
+    CLAIM_VERDICTS,
+    COMPARES,
+    FORMS,
+    HEDGES,
+    KINDS,
+    ORIGINS,
+    OUTSIDE,
+    PAPER_KINDS,
+    PAPER_MODEL,
+    ROLES,
+    THRESHOLD_SCALES,
+    UNTESTABLE,
+)
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "claims.toml"
 NUMBERS = DATA.parent / "paper_numbers.toml"
 SCORECARD = DATA.parent / "scorecard.csv"
 
-ROLES = ("claim", "input", "setting", "definition", "calibrated")
-ORIGINS = ("paper", "extension", "peer")
-#: What a row is about; the first three are the paper's scorecard.
-KINDS = ("erratum", "model", "measurement", "extension", "peer")
-PAPER_KINDS = KINDS[:3]
-FORMS = ("value", "upper", "lower", "range")
-HEDGES = ("printed", "about", "order", "nearly_order", "exact", "bound")
-COMPARES = ("ratio", "difference", "none")
-PAPER_MODEL = ("matches", "misses", "not stated")
-AMBIGUOUS = "ambiguous reading"
-UNTESTABLE = "not testable with this model"
-OUTSIDE = "outside the model's validity"
-CLAIM_VERDICTS = ("reproduced", "differs", AMBIGUOUS, UNTESTABLE, OUTSIDE, "needs data", "error")
-VERDICTS = CLAIM_VERDICTS + ("input", "setting", "definition", "calibrated")
-#: The factors by which every threshold is varied (the scorecard's half / double columns).
-THRESHOLD_SCALES = {"half": 0.5, "double": 2.0}
 
 ABOUT = 0.10  # "about": +-10 %
 ORDER = 3.0  # "of the order of": a factor 3
