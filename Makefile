@@ -21,7 +21,7 @@ NOTEBOOK_STAMP := book/_notebooks/.stamp
 AXE_VERSION    := 4.14.1
 AXE_JS         := book/_build/axe/node_modules/axe-core/axe.min.js
 
-.PHONY: env cache-check prefill execute book notebooks test test-py test-browser bench lint \
+.PHONY: env cache-check prefill execute book book-facts notebooks test test-py test-browser bench lint \
         clean help scorecard pdf perturb cpu-check
 
 help:
@@ -95,12 +95,32 @@ $(NOTEBOOK_STAMP): $(CHAPTER_FILES) $(STAMP)
 
 # A failed strict build forgets Sphinx's saved state, so that the next build reads every page
 # again and reports the same warnings instead of passing on a half-built book.
-book: cache-check prefill execute notebooks
+# The build runs only when one of its inputs is newer than the last build: a file of book/
+# (sources, configuration, theme, extensions), the package, its data, the tools, the execution
+# cache, or the facts the footer prints (commit, local changes, date; book-facts rewrites
+# BOOK_FACTS when they change). Nothing changed, it takes no time instead of 10 s.
+BOOK_STAMP  := book/_build/.book-stamp
+BOOK_FACTS  := book/_build/.book-facts
+BOOK_INPUTS := $(shell find book -path book/_build -prune -o -path book/_notebooks -prune \
+                 -o -path book/_generated -prune -o -type f -print 2>/dev/null) \
+               $(wildcard tools/*.py)
+
+book: cache-check prefill execute notebooks book-facts $(BOOK_STAMP)
+
+book-facts:
+	@mkdir -p book/_build
+	@f="$$(git rev-parse HEAD 2>/dev/null) $$(git status --porcelain --untracked-files=no \
+	   2>/dev/null | sha256sum | cut -c1-16) $$(date -u +%F)"; \
+	 [ "$$(cat $(BOOK_FACTS) 2>/dev/null)" = "$$f" ] || echo "$$f" > $(BOOK_FACTS)
+
+$(BOOK_STAMP): $(BOOK_INPUTS) $(PKG_FILES) $(EXEC_STAMP) $(NOTEBOOK_STAMP) $(CACHE_KEY) \
+               $(BOOK_FACTS)
 	@$(BIN)/python tools/api_modules.py
 	FLEXWING_BOOK_BUILD=1 $(BIN)/jupyter-book build book $(BOOK_FLAGS) \
 	  || { rm -rf book/_build/.doctrees; exit 1; }
 	@test -f book/_build/html/index.html
 	$(BIN)/python tools/export_notebooks.py resolve $(CHAPTERS)
+	@touch $@
 
 # The whole book as one PDF (book/_build/pdf/flexwing.pdf): a title page and contents, then the
 # built pages printed by headless Chromium after MathJax has typeset them, numbered through the
