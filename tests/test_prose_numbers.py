@@ -26,6 +26,7 @@ ALLOWED = {
     ("intro.md", "3.11"): "the Python version in the rerun instructions",
     ("calibration.md", "95"): "the level of every band, a convention (95 %)",
     ("central_claim.md", "95"): "the calibration's band level, a convention (95 %)",
+    ("scorecard.md", "95"): "the calibration's band level, a convention (95 %)",
     ("added_mass.md", "2005"): "APW 2005b: the year and letter that tell APW's two papers apart",
 }
 #: A single-digit integer matches some number of the paper too easily, so each one typed in

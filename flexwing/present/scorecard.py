@@ -528,9 +528,12 @@ def band_words(row) -> str:
     lo, hi = row.get("pi95 low"), row.get("pi95 high")
     if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in (lo, hi)):
         return ""
-    of = " of its measure" if _band_of_measure(row["id"]) else ""
-    unit = "" if of else _unit(row["unit"])
-    return f"calibrated 95 % band{of} {_num(lo)} to {_num(hi)}{unit}"
+    if _band_of_measure(row["id"]):
+        m = row.get("measure")
+        point = f", its value {_num(m)}" if isinstance(m, (int, float)) and math.isfinite(m) \
+            else ""
+        return f"calibrated 95 % band of its measure {_num(lo)} to {_num(hi)}{point}"
+    return f"calibrated 95 % band {_num(lo)} to {_num(hi)}{_unit(row['unit'])}"
 
 
 def _band_of_measure(row_id: str) -> bool:
