@@ -62,8 +62,7 @@ def _pane_length(family: str, ratio: float) -> float:
 CHECK_MODELS = ("paper", "derived", "centre-of-mass", "coupled")
 
 
-def spanwise_sweep(family: str, model: str = "paper"):
-    """The 40-point spanwise sweep of ``family`` under ``model`` (``CHECK_MODELS``)."""
+def _raw_sweep(family: str, model: str):
     if model == "paper":
         return studies.paper.spanwise_sweep(family)
     if model == "coupled":
@@ -71,6 +70,59 @@ def spanwise_sweep(family: str, model: str = "paper"):
     if model in CHECK_MODELS:
         return studies.paper.spanwise_sweep(family, model)
     raise ValueError(f"model = {model!r}; the allowed values are {CHECK_MODELS}")
+
+
+def spanwise_sweep(family: str, model: str = "paper"):
+    """The 40-point spanwise sweep of ``family`` under ``model`` (``CHECK_MODELS``). Inside
+    ``criteria.tumbling_only`` the flights that do not tumble (``criteria.tumbles``) are marked
+    as not flying; while :class:`reading_flights` records, the (family, model) read is noted."""
+    df = _raw_sweep(family, model)
+    for read in _READING:
+        read.add((family, model))
+    if criteria.only_tumbling():
+        df = df.copy()
+        off = (df["status"] == "ok") & ~criteria.tumbles(df["status"], df["half_turns"])
+        df.loc[off, "status"] = (f"does not tumble (fewer than {criteria.MIN_HALF_TURNS:g} "
+                                 "half-turns before landing)")
+    return df
+
+
+#: Each of ``CHECK_MODELS`` in words.
+MODEL_WORDS = {"paper": "the paper's model, printed hinge terms",
+               "derived": "the derived hinge-on-axis variant",
+               "centre-of-mass": "the centre-of-mass variant", "coupled": "the coupled model"}
+
+
+def model_words(model: str) -> str:
+    return MODEL_WORDS[model]
+
+
+_READING: list = []
+
+
+class reading_flights:
+    """Context that records which spanwise sweeps (family, model) the code inside it reads
+    through :func:`spanwise_sweep`: ``with reading_flights() as read: ...``, then ``read`` is
+    a set of (family, model)."""
+
+    def __enter__(self):
+        self.read = set()
+        _READING.append(self.read)
+        return self.read
+
+    def __exit__(self, *exc):
+        _READING.remove(self.read)
+
+
+def non_tumbling(family: str, model: str = "paper") -> pd.DataFrame:
+    """The designs of ``family`` in the built range (below 1) that land under ``model`` but do
+    not tumble (``criteria.tumbles``): ratio, half-turns and range / control range."""
+    df = _raw_sweep(family, model)
+    df = df[(df["ratio"] < 1) & criteria.built(df["ratio"]) & (df["status"] == "ok")]
+    off = ~criteria.tumbles(df["status"], df["half_turns"])
+    out = df.loc[off, ["ratio", "half_turns", "range"]].reset_index(drop=True)
+    out["range"] = out["range"] / studies.paper.control_flight().range
+    return out.rename(columns={"range": "range / control"})
 
 
 def tip_displacements(family: str, ratios=None, model: str = "paper"):
@@ -470,29 +522,34 @@ def _table1_rows(model: str = "paper"):
     return pd.concat(parts, ignore_index=True)
 
 
-#: A wing tumbles when it lands having turned at least this many half-turns (one full turn).
-MIN_HALF_TURNS = 2.0
+#: A wing tumbles when it lands having turned at least this many half-turns (one full turn);
+#: the definition is ``criteria.tumbles``.
+MIN_HALF_TURNS = criteria.MIN_HALF_TURNS
 
 
 def tumbling_fraction(model: str = "paper") -> float:
     """Fraction of flexwing's Table 1 designs that settle into tumbling and land (the paper:
     "All wings settled into an auto-rotating (tumbling) motion"): the flight lands and turns
-    at least ``MIN_HALF_TURNS`` half-turns on the way, under ``model`` for the spanwise
-    designs (the chordwise ones fly the rigid model under every model)."""
+    at least ``criteria.MIN_HALF_TURNS`` half-turns on the way (``criteria.tumbles``), under
+    ``model`` for the spanwise designs (the chordwise ones fly the rigid model under every
+    model, and their status says whether they settle into tumbling)."""
     df = _table1_rows(model)
-    turned = df["half_turns"].fillna(np.inf) if "half_turns" in df else np.inf
-    return float(((df["status"] == "ok") & (turned >= MIN_HALF_TURNS)).mean())
+    turned = df["half_turns"] if "half_turns" in df else np.full(len(df), np.nan)
+    return float(criteria.tumbles(df["status"], turned).mean())
 
 
 def coupled_row(family: str, ratio: float) -> dict:
     """The coupled sweep's row of one design of the grid (the coupled model's
     ``studies.paper.spanwise_row``): range from H, terminal beta, V, Omega of the long fall."""
-    df = studies.coupled.sweep(family)
+    df = spanwise_sweep(family, "coupled")
     i = int((df["ratio"] - ratio).abs().idxmin())
     if abs(df["ratio"].iloc[i] - ratio) > 1e-9:
         raise ValueError(f"ratio = {ratio!r} is not on the spanwise grid "
                          f"{studies.coupled.GRID}")
-    return df.iloc[i].to_dict()
+    row = df.iloc[i].to_dict()
+    if row["status"] != "ok" and criteria.only_tumbling():
+        raise ValueError(f"{family} at {ratio:g}: {row['status']}")
+    return row
 
 
 def measured_ranges_fraction(quantity: str | None = None, model: str = "paper") -> float:
@@ -500,7 +557,8 @@ def measured_ranges_fraction(quantity: str | None = None, model: str = "paper") 
     ``quantity``) lie inside the ranges the paper measured over its wings, under ``model``
     for the spanwise designs (``CHECK_MODELS``; the chordwise ones fly the rigid model)."""
     df = _table1_rows(model)
-    df = df[df["status"] == "ok"]
+    turned = df["half_turns"] if "half_turns" in df else np.full(len(df), np.nan)
+    df = df[criteria.tumbles(df["status"], turned)]  # the paper measured tumbling wings
     keys = {"beta": "flight.beta", "V": "flight.V", "Omega": "flight.Omega"}
     inside = np.ones(len(df), bool)
     for q, cid in keys.items():

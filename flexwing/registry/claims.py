@@ -100,7 +100,11 @@ Verdicts are never typed. :func:`evaluate` computes them, in this order:
 * ``not testable with this model``  (role claim) the row ``requires`` a mechanism no flexwing
   model represents (``criteria.MECHANISMS``);
 * ``needs data``  (role claim) no ``compute``: the measurement cannot be recomputed from the text;
-* ``outside the model's validity``  (role claim) the row's ``valid`` expression is False;
+* ``outside the model's validity``  (role claim) the row's ``valid`` expression is False, or
+  the validity rule fails (``criteria.OUTSIDE_RULE``, :func:`tumbling_validity`): the row reads
+  spanwise flights, and its verdict changes (or cannot be judged) once the flights that do not
+  tumble in its model are taken out. No row names it: the rule is applied to every claim row
+  that reads flights (``checks.reading_flights`` records which);
 * ``ambiguous reading``  (role claim) the ``readings`` disagree: one satisfies the claim,
   another does not (all readings agreeing give reproduced or differs);
 * ``reproduced``  (role claim) flexwing's value satisfies the claim within the tolerance; a
@@ -700,7 +704,9 @@ def _evaluate(claims) -> pd.DataFrame:
     Columns: id, role, kind, origin, root, section (as in the registry), where (the section in
     words), quote, paper, unit, flexwing, measure, verdict, factor (flexwing / paper),
     difference (flexwing - paper), threshold, threshold source, verdict at half / double the
-    threshold, paper's model (measurement rows), readings, pi95 low / high, tolerance (the rule
+    threshold, tumbling only (the value over the tumbling flights, :func:`_tumbling_cell`),
+    valid / valid reason (the validity rule's finding), paper's model (measurement rows),
+    readings, pi95 low / high, tolerance (the rule
     in words), tol_reason, sensitivity (the verdict under the text's open choices), audit,
     computed by, note.
 
@@ -711,17 +717,90 @@ def _evaluate(claims) -> pd.DataFrame:
     return _frame(rows)
 
 
+def _finite_value(v) -> bool:
+    return v is not None and (isinstance(v, formatting.Estimate) or math.isfinite(v))
+
+
+def tumbling_validity(c: Claim, value, reads, read: set) -> dict | None:
+    """The validity rule (``criteria.OUTSIDE_RULE``) for claim row ``c``, whose value (and
+    readings ``reads``) came from the spanwise sweeps ``read`` ({(family, model)}, recorded by
+    ``checks.reading_flights``): the row is judged again inside ``criteria.tumbling_only``,
+    and at each threshold scale (1, then ``THRESHOLD_SCALES``) its verdict stands only where
+    both judgements agree. None when the row reads no flights (or is not a claim).
+
+    Returns {"value": the value over the tumbling flights (None when nothing is left to
+    judge), "moved": whether the non-tumbling flights move the value, "valid": {scale name
+    ("verdict", "half", "double"): bool}, "text": the rule's finding in words}."""
+    if c.role != "claim" or not read or not _finite_value(value):
+        return None
+    with criteria.tumbling_only():
+        try:
+            tval, treads = compute(c), readings(c)
+        except ValueError:  # nothing left to judge
+            tval, treads = None, None
+    ok = _finite_value(tval)
+    valid = {}
+    for name, scale in (("verdict", 1.0), *THRESHOLD_SCALES.items()):
+        valid[name] = ok and (verdict(c, value, scale, reads)[0]
+                              == verdict(c, tval, scale, treads)[0])
+    moved = not ok or tval != value
+    off = []
+    for fam, model in sorted(read):
+        nt = checks.non_tumbling(fam, model)
+        if len(nt):
+            lo, hi = nt["ratio"].min(), nt["ratio"].max()
+            span = f"{lo:g}" if lo == hi else f"{lo:g}-{hi:g}"
+            off.append(f"{len(nt)} {fam.replace('_', '-')} design{'s' if len(nt) > 1 else ''} "
+                       f"({checks.model_words(model)}, ratio {span})")
+    if not off:
+        text = "tumbling test: every flight it reads tumbles"
+    elif not moved:
+        text = (f"tumbling test: of the flights it reads, {', '.join(off)} land without "
+                f"tumbling; they do not move its value")
+    else:
+        shown = (f"{scorecard_value(c, tval)} ({verdict(c, tval, 1.0, treads)[0]})" if ok
+                 else "nothing left to judge")
+        text = (f"tumbling test: of the flights it reads, {', '.join(off)} land without "
+                f"tumbling; over the tumbling flights only: {shown}"
+                + ("" if valid["verdict"] else
+                   f"; the verdict rests on wings the model fails to tumble ({OUTSIDE})"))
+    return {"value": tval if ok else None, "moved": moved, "valid": valid, "text": text}
+
+
+def judge(c: Claim) -> dict:
+    """Everything the scorecard computes for row ``c``: {"value", "readings", "valid" (the
+    row's ``valid`` expression), "tumbling" (:func:`tumbling_validity`), "verdict", "factor",
+    "at" ({scale name: verdict})}. Raises what the row's computation raises."""
+    with checks.reading_flights() as read:
+        val = compute(c)
+        reads = readings(c)
+    valid = is_valid(c) if val is not None else None
+    tumb = tumbling_validity(c, val, reads, read)
+
+    def ok(name):
+        if tumb is not None and not tumb["valid"][name]:
+            return False
+        return valid
+
+    v, f = verdict(c, val, 1.0, reads, ok("verdict"))
+    at = {k: verdict(c, val, s, reads, ok(k))[0] for k, s in THRESHOLD_SCALES.items()}
+    return {"value": val, "readings": reads, "valid": valid, "tumbling": tumb, "verdict": v,
+            "factor": f, "at": at}
+
+
 def _row(c: Claim) -> dict:
     sens_text = read_text = ""
     val = meas = valid = None
     pi = None
+    tumb = None
     at = {}
     try:
-        val = compute(c)
-        reads = readings(c)
-        valid = is_valid(c) if val is not None else None
-        v, f = verdict(c, val, 1.0, reads, valid)
-        at = {k: verdict(c, val, s, reads, valid)[0] for k, s in THRESHOLD_SCALES.items()}
+        j = judge(c)
+        val, reads, tumb = j["value"], j["readings"], j["tumbling"]
+        valid = j["valid"]
+        if tumb is not None:  # the validity rule: the row read flights
+            valid = valid is not False and tumb["valid"]["verdict"]
+        v, f, at = j["verdict"], j["factor"], j["at"]
         meas = measure(c, val) if val is not None else None
         sens_text = _choices_text(sensitivity(c), c)
         read_text = _choices_text(reads, c)
@@ -739,13 +818,27 @@ def _row(c: Claim) -> dict:
         "verdict at half": at.get("half", v), "verdict at double": at.get("double", v),
         "paper's model": c.paper_model, "paper's model quote": c.paper_model_quote,
         "readings": read_text, "valid": "" if valid is None else ("yes" if valid else "no"),
-        "valid reason": c.valid_reason, "requires": c.requires,
+        "valid reason": "; ".join(t for t in (c.valid_reason, tumb and tumb["text"]) if t),
+        "tumbling only": _tumbling_cell(c, tumb), "requires": c.requires,
         "pi95 low": None if pi is None else pi[0], "pi95 high": None if pi is None else pi[1],
         "tolerance": c.tolerance_text() if c.role != "setting" else "",
         "tol_reason": c.tol_reason, "sensitivity": sens_text, "audit": c.audit,
         "computed by": c.compute or "", "note": err or c.note,
         "verdict 95%": "" if pi is None else verdict_95(c, pi),
     }
+
+
+def _tumbling_cell(c: Claim, tumb: dict | None) -> str:
+    """The scorecard's "tumbling only" cell: empty for a row that reads no flights; "same"
+    when its flights all tumble or the others do not move its value; else its value over the
+    tumbling flights and the verdict there ("none left" when nothing is left to judge)."""
+    if tumb is None:
+        return ""
+    if not tumb["moved"]:
+        return "same"
+    if tumb["value"] is None:
+        return "none left"
+    return f"{scorecard_value(c, tumb['value'])} ({'holds' if c.holds(tumb['value']) else 'fails'})"
 
 
 def stated_interval(c: Claim) -> tuple[float, float]:
@@ -929,11 +1022,36 @@ def load_sensitivity() -> pd.DataFrame:
         with studies.coupled.case(*choice):
             cells = []
             for c in rows:
-                value = compute(c)
-                v, _ = verdict(c, value, 1.0, readings(c), is_valid(c))
-                cells.append(f"{v} ({scorecard_value(c, value)})")
+                j = judge(c)
+                cells.append(f"{j['verdict']} ({scorecard_value(c, j['value'])})")
             table[name] = cells
     return pd.DataFrame(table)
+
+
+@persistent
+def validity_sensitivity() -> pd.DataFrame:
+    """The validity rule (``criteria.OUTSIDE_RULE``) under each tumbling test of
+    ``criteria.TUMBLING_TESTS``: one row per test (half-turns before landing), with the claim
+    rows it puts outside the model's validity and those whose value the non-tumbling flights
+    move while their verdict stands. Only the rows that read flights are judged again."""
+    df = _evaluate_all()
+    reading = [get(i) for i in df.loc[(df["tumbling only"] != "") & (df["role"] == "claim"),
+                                       "id"]]
+    rows = []
+    for n in criteria.TUMBLING_TESTS:
+        with criteria.tumbling_test(n):
+            outside, part = [], []
+            for c in reading:
+                j = judge(c)
+                if j["verdict"] == OUTSIDE:
+                    outside.append(c.id)
+                elif j["tumbling"] is not None and j["tumbling"]["moved"]:
+                    part.append(c.id)
+        rows.append({"tumbling test (half-turns)": n,
+                     "flexwing's": n == criteria.MIN_HALF_TURNS,
+                     "outside the model's validity": ", ".join(outside) or "none",
+                     "evidence in part, verdict stands": ", ".join(part) or "none"})
+    return pd.DataFrame(rows)
 
 
 def format_verdict(row) -> str:
@@ -967,8 +1085,8 @@ def phrase(claim_id: str, if_true: str, if_false: str) -> str:
 #: "verdict 95%" says whether the paper's number lies inside that interval.
 SCORECARD_COLUMNS = ("id", "role", "kind", "root", "paper", "unit", "flexwing", "measure",
                      "compare", "threshold", "threshold source", "verdict", "verdict at half",
-                     "verdict at double", "paper's model", "pi95 low", "pi95 high",
-                     "verdict 95%")
+                     "verdict at double", "tumbling only", "paper's model", "pi95 low",
+                     "pi95 high", "verdict 95%")
 REQUIRED_COLUMNS = ("kind", "measure", "threshold", "threshold source", "verdict at half",
                     "verdict at double")
 

@@ -59,6 +59,20 @@ SAME_INERTIA
     one-wing figure is used, so the tie is the narrower of the two. A value short of a
     threshold by less than this is a tie and satisfies it; the scorecard shows the verdict at
     half and double the threshold beside it (the tie itself is not scaled).
+TUMBLES and the model's validity
+    "All wings settled into an auto-rotating (tumbling) motion at quasi-constant rotation rate"
+    (Experimental Design): every wing the paper built tumbled, so each of its sentences about
+    those wings is a sentence about tumbling wings. A model's flight tumbles when it lands
+    having turned at least ``MIN_HALF_TURNS`` half-turns (one full turn; the test of
+    ``flight.all_tumble``). The one rule (``OUTSIDE_RULE``, applied to every claim row by
+    ``flexwing.registry.claims``): a row's verdict is judged again with the flights that do not
+    tumble in its model taken out of the sweeps it reads (``tumbling_only``). When that verdict
+    differs from the one over all flights, or nothing is left to judge, the verdict rests on
+    wings the model fails to tumble although the paper saw them tumble, and the row is
+    "outside the model's validity"; when it is the same, the tumbling flights decide it and the
+    verdict stands (the row's note says that non-tumbling flights are part of its evidence
+    when they move its value). Designs outside the built range never decide a verdict
+    (``BUILT_RANGE``), so the rule has no second clause for them.
 SAME_TRANSIENT
     "longer / shorter transience" against the control: the paper measures a transient with a
     camera at 400 frames per second; one frame, 2.5 ms, is 1.6 % of its scaling transient
@@ -93,7 +107,69 @@ SAME_INERTIA = 0.05 / 1.3  # relative: the paper's mass tolerance over its mass
 #: The physical insignificances a registry row may name as its ``tie`` (relative).
 TIES = {"SAME_INERTIA": SAME_INERTIA}
 
+#: A flight tumbles when it lands having turned at least this many half-turns (one full turn).
+MIN_HALF_TURNS = 2.0
+#: The validity rule in words (the scorecard and the notes page print it).
+OUTSIDE_RULE = ("the paper saw every wing tumble; a verdict that changes when the flights that "
+                "do not tumble in the model (fewer than "
+                f"{MIN_HALF_TURNS:g} half-turns before landing) are taken out, or that has "
+                "nothing left to judge without them, rests on wings the model fails to tumble: "
+                "outside the model's validity")
+
 _whole_grid = [False]
+_tumbling_only = [False]
+
+
+def tumbles(status, half_turns) -> np.ndarray:
+    """True for the flights that tumble: they land (``status`` "ok") having turned at least
+    ``MIN_HALF_TURNS`` half-turns (a missing count, as in a sweep of the rigid model whose
+    status already says it settles into tumbling, counts as tumbling)."""
+    st = np.asarray(status, object)
+    ht = np.asarray(half_turns, float)
+    return (st == "ok") & np.where(np.isnan(ht), True, ht >= MIN_HALF_TURNS)
+
+
+#: The tumbling tests the validity rule is shown under (half-turns before landing): half a
+#: turn, flexwing's one full turn, and the chordwise tumbling test's six half-turns
+#: (``flexwing.studies.detectors``), a sensitivity; ``MIN_HALF_TURNS`` decides.
+TUMBLING_TESTS = (1.0, MIN_HALF_TURNS, 6.0)
+
+
+class tumbling_test:
+    """Context in which a flight tumbles from ``half_turns`` half-turns on (a sensitivity of
+    the validity rule; flexwing's test is ``MIN_HALF_TURNS``)."""
+
+    def __init__(self, half_turns: float):
+        if not half_turns > 0:
+            raise ValueError(f"half_turns = {half_turns!r} must be a positive number of "
+                             "half-turns")
+        self.n = float(half_turns)
+
+    def __enter__(self):
+        global MIN_HALF_TURNS
+        self._before, MIN_HALF_TURNS = MIN_HALF_TURNS, self.n
+
+    def __exit__(self, *exc):
+        global MIN_HALF_TURNS
+        MIN_HALF_TURNS = self._before
+
+
+def only_tumbling() -> bool:
+    """True inside :class:`tumbling_only`."""
+    return _tumbling_only[0]
+
+
+class tumbling_only:
+    """Context in which the spanwise sweeps the registry reads keep only the flights that
+    tumble (:func:`tumbles`); the others are marked as not flying: the validity rule's second
+    look (``OUTSIDE_RULE``)."""
+
+    def __enter__(self):
+        self._before = _tumbling_only[0]
+        _tumbling_only[0] = True
+
+    def __exit__(self, *exc):
+        _tumbling_only[0] = self._before
 
 
 def built(ratio) -> np.ndarray:

@@ -1,0 +1,137 @@
+"""No verdict rests on wings the model fails to tumble.
+
+The paper saw every wing it built tumble ("All wings settled into an auto-rotating (tumbling)
+motion"). A registry verdict that changes once the flights that do not tumble in its model are
+taken out of the sweeps it reads rests on wings outside the model's validity, and must be scored
+so (``criteria.OUTSIDE_RULE``), never "reproduced" or "differs". This test recomputes every
+sweep-reading row with the non-tumbling flights removed by its own means (the studies' sweeps
+replaced, not the registry's switch), and checks the scorecard against it.
+"""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from flexwing import studies
+from flexwing.registry import checks, claims, criteria
+
+#: Registry rows that read the spanwise sweeps (prefixes), as tests/test_artefacts.py.
+SWEEP_ROWS = ("span.", "coupled.", "flight.all_tumble", "flight.ranges_all", "flight.window",
+              "flight.improvement", "flight.optimum")
+
+
+def _drop_non_tumbling(monkeypatch, min_half_turns=criteria.MIN_HALF_TURNS):
+    """Replace the studies' spanwise sweeps by copies whose flights that land with fewer than
+    ``min_half_turns`` half-turns are marked as not flying."""
+    real_paper, real_coupled = studies.paper.spanwise_sweep, studies.coupled.sweep
+
+    def mark(df):
+        df = df.copy()
+        off = (df["status"] == "ok") & (df["half_turns"].fillna(np.inf) < min_half_turns)
+        df.loc[off, "status"] = "does not tumble (removed by tests/test_validity.py)"
+        return df
+
+    monkeypatch.setattr(studies.paper, "spanwise_sweep",
+                        lambda family, hinge_terms=studies.paper.articulated.PAPER_MODEL:
+                        mark(real_paper(family, hinge_terms)))
+    monkeypatch.setattr(studies.coupled, "sweep", lambda family: mark(real_coupled(family)))
+
+
+def _plain_verdict(c, value):
+    return claims.verdict(c, value, 1.0, claims.readings(c), claims.is_valid(c))[0]
+
+
+def resting_on_non_tumbling(monkeypatch, min_half_turns=criteria.MIN_HALF_TURNS) -> dict:
+    """{id: (verdict over all flights, verdict over the tumbling ones)} of the sweep-reading
+    claim rows whose verdict moves when the non-tumbling flights are removed ("not
+    computable" when nothing is left)."""
+    rows = [c for c in claims.load() if c.id.startswith(SWEEP_ROWS) and c.role == "claim"
+            and c.compute]
+    before = {c.id: _plain_verdict(c, claims.compute(c)) for c in rows}
+    _drop_non_tumbling(monkeypatch, min_half_turns)
+    moved = {}
+    for c in rows:
+        try:
+            value = claims.compute(c)
+            after = (_plain_verdict(c, value) if value is not None and math.isfinite(value)
+                     else "not computable")
+        except ValueError:
+            after = "not computable"
+        if after != before[c.id]:
+            moved[c.id] = (before[c.id], after)
+    monkeypatch.undo()
+    return moved
+
+
+def misjudged(score: pd.DataFrame, moved: dict) -> list:
+    """Ids of ``moved`` rows that the scorecard ``score`` still scores 'reproduced' or
+    'differs'."""
+    v = score.set_index("id")["verdict"]
+    return sorted(cid for cid in moved if v[cid] in ("reproduced", "differs"))
+
+
+@pytest.fixture(scope="module")
+def score():
+    return claims.evaluate()
+
+
+@pytest.fixture
+def moved(score, monkeypatch):
+    return resting_on_non_tumbling(monkeypatch)
+
+
+def test_no_verdict_rests_on_non_tumbling_flights(score, moved):
+    assert moved, "no verdict rests on non-tumbling flights: the rule is moot"
+    assert misjudged(score, moved) == []
+    outside = set(score.loc[score["verdict"] == claims.OUTSIDE, "id"])
+    sweep_outside = {i for i in outside if i.startswith(SWEEP_ROWS)}
+    assert sweep_outside == set(moved), "a row is outside the model's validity without cause"
+
+
+def test_the_rule_can_fail(score, moved):
+    """The guard sees a row resting on non-tumbling flights that is scored as a finding."""
+    wrong = score.copy()
+    wrong.loc[wrong["id"].isin(list(moved)), "verdict"] = "differs"
+    assert misjudged(wrong, moved) == sorted(moved)
+
+
+def test_the_rule_moves_with_the_tumbling_test(monkeypatch):
+    """A laxer tumbling test (half a turn suffices) takes fewer flights out, so it moves no
+    more rows than flexwing's: the rule depends on the test, as it should."""
+    strict = resting_on_non_tumbling(monkeypatch)
+    lax = resting_on_non_tumbling(monkeypatch, min_half_turns=1.0)
+    assert set(lax) <= set(strict)
+
+
+def test_notes_say_when_non_tumbling_flights_are_evidence(score):
+    """A row whose value non-tumbling flights move, but whose verdict stands, says so in its
+    note."""
+    part = score[(score["tumbling only"] != "") & (score["tumbling only"] != "same")
+                 & (score["verdict"] != claims.OUTSIDE) & (score["role"] == "claim")]
+    bare = [r["id"] for _, r in part.iterrows() if "tumbl" not in str(r["note"]).lower()]
+    assert bare == []
+
+
+def test_synthetic_sweep_is_outside(monkeypatch):
+    """The registry's own rule on a made-up sweep: a flexible base that beats the control only
+    with a wing that lands without tumbling is outside the model's validity; the same wing
+    tumbling makes it 'differs'."""
+    c = claims.get("span.base_worse")
+    ctrl = studies.paper.control_flight().range
+
+    def sweep(half_turns):
+        r = [0.3, 0.5, 0.8, 1.0]
+        return pd.DataFrame({"family": "flexible_base", "ratio": r, "status": ["ok"] * 4,
+                             "range": [1.5 * ctrl, 0.8 * ctrl, 0.9 * ctrl, ctrl],
+                             "half_turns": [half_turns, 9.0, 9.0, 9.0]})
+
+    for half_turns, expected in ((1.0, claims.OUTSIDE), (9.0, "differs")):
+        monkeypatch.setattr(checks, "_raw_sweep", lambda f, m, h=half_turns: sweep(h))
+        assert claims.judge(c)["verdict"] == expected, half_turns
+
+
+def test_tumbles_definition():
+    ok = criteria.tumbles(["ok", "ok", "ok", "folds"], [1.0, 2.0, np.nan, 9.0])
+    assert ok.tolist() == [False, True, True, False]
