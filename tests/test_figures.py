@@ -30,11 +30,11 @@ def control():
 
 def check_house_style(fig):
     """Width of the PNG at most the column, every text >= MIN_FONT_PT, no legend on data."""
-    fig.canvas.draw()
     width_px = fig.get_size_inches()[0] * fig.dpi
     assert width_px <= figures.COLUMN_PX + 1
     buf = io.BytesIO()  # as the notebook writes it: a tight bounding box, which a legend
-    fig.savefig(buf, format="png", bbox_inches="tight")  # sticking out would widen
+    fig.savefig(buf, format="png", bbox_inches="tight")  # sticking out would widen; this
+    # draw also lays out the legends measured below (a draw before it drew the figure twice)
     png_width = int.from_bytes(buf.getvalue()[16:20], "big")
     assert png_width <= figures.COLUMN_PX + 12, png_width
     assert fig.dpi == figures.DPI
