@@ -48,13 +48,23 @@ The rows live in ``data/claims.toml``, one ``[[claim]]`` table each::
                flexwing model represents it the verdict is "not testable with this model"
     valid      optional expression: True when the claim lies inside the model's validity
                (``valid_reason`` says what is checked); else "outside the model's validity"
-    predictive optional expression returning (low, high): the model's 95 % predictive interval
-               for a measurement row (written to the scorecard's pi95 columns)
+    predictive optional expression returning (low, high): the calibrated model's 95 % band for a
+               measurement row (written to the scorecard's pi95 columns): the predictive
+               interval of a measured number (``studies.calibration.predictive_95``), or the band
+               of a trend or comparison over the posterior draws' flights
+               (``checks.band_95``); judged by the one rule of :func:`verdict_95`
+    predictive_claim  optional expression returning (low, high): the values the paper's
+               statement allows in the band's quantity, for a row whose band is of its
+               ``measure`` rather than its value (a sign claim banded by its counter-step)
+    no_band    for a measurement row without ``predictive``: why it has no band (the scorecard's
+               "no band (why)" column; a test fails on a measurement row with neither)
     role       what the row is (below)
     compute    a Python expression, evaluated in a namespace holding flexwing's modules, whose
                value is flexwing's number in ``unit``; absent when the text alone cannot give it
     sensitivity  optional expression returning {choice: value}: the verdict's dependence on a
-               choice the text leaves open (shown next to the verdict)
+               choice the text or the model leaves open (shown next to the verdict)
+    posterior  optional expression returning {quantile: value}: the row's value under the
+               calibrated posterior (shown as such, not as a choice)
     audit      optional: the row records a place where the paper disagrees with itself
     note       optional: what the comparison means
 
@@ -100,7 +110,11 @@ Verdicts are never typed. :func:`evaluate` computes them, in this order:
 * ``not testable with this model``  (role claim) the row ``requires`` a mechanism no flexwing
   model represents (``criteria.MECHANISMS``);
 * ``needs data``  (role claim) no ``compute``: the measurement cannot be recomputed from the text;
-* ``outside the model's validity``  (role claim) the row's ``valid`` expression is False;
+* ``outside the model's validity``  (role claim) the row's ``valid`` expression is False, or
+  the validity rule fails (``criteria.OUTSIDE_RULE``, :func:`tumbling_validity`): the row reads
+  spanwise flights, and its verdict changes (or cannot be judged) once the flights that do not
+  tumble in its model are taken out. No row names it: the rule is applied to every claim row
+  that reads flights (``checks.reading_flights`` records which);
 * ``ambiguous reading``  (role claim) the ``readings`` disagree: one satisfies the claim,
   another does not (all readings agreeing give reproduced or differs);
 * ``reproduced``  (role claim) flexwing's value satisfies the claim within the tolerance; a
@@ -135,27 +149,26 @@ from flexwing.models import aero, stiffness
 from flexwing.paper import designs, quoted
 from flexwing.paper.constants import PAPER
 from flexwing.registry import checks, criteria
+from flexwing.registry.vocabulary import (
+    AMBIGUOUS,
+    CLAIM_VERDICTS,
+    COMPARES,
+    FORMS,
+    HEDGES,
+    KINDS,
+    ORIGINS,
+    OUTSIDE,
+    PAPER_KINDS,
+    PAPER_MODEL,
+    ROLES,
+    THRESHOLD_SCALES,
+    UNTESTABLE,
+)
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "claims.toml"
 NUMBERS = DATA.parent / "paper_numbers.toml"
 SCORECARD = DATA.parent / "scorecard.csv"
 
-ROLES = ("claim", "input", "setting", "definition", "calibrated")
-ORIGINS = ("paper", "extension", "peer")
-#: What a row is about; the first three are the paper's scorecard.
-KINDS = ("erratum", "model", "measurement", "extension", "peer")
-PAPER_KINDS = KINDS[:3]
-FORMS = ("value", "upper", "lower", "range")
-HEDGES = ("printed", "about", "order", "nearly_order", "exact", "bound")
-COMPARES = ("ratio", "difference", "none")
-PAPER_MODEL = ("matches", "misses", "not stated")
-AMBIGUOUS = "ambiguous reading"
-UNTESTABLE = "not testable with this model"
-OUTSIDE = "outside the model's validity"
-CLAIM_VERDICTS = ("reproduced", "differs", AMBIGUOUS, UNTESTABLE, OUTSIDE, "needs data", "error")
-VERDICTS = CLAIM_VERDICTS + ("input", "setting", "definition", "calibrated")
-#: The factors by which every threshold is varied (the scorecard's half / double columns).
-THRESHOLD_SCALES = {"half": 0.5, "double": 2.0}
 
 ABOUT = 0.10  # "about": +-10 %
 ORDER = 3.0  # "of the order of": a factor 3
@@ -248,9 +261,12 @@ class Claim:
     valid: str | None = None
     valid_reason: str = ""
     predictive: str | None = None
+    predictive_claim: str | None = None
+    no_band: str = ""
     role: str = "claim"
     compute: str | None = None
     sensitivity: str | None = None
+    posterior: str | None = None
     audit: str = ""
     note: str = ""
     printed: str | None = None  # the value as the paper prints it (for the implied tolerance)
@@ -462,8 +478,14 @@ def _check(c: Claim, roots: dict | None = None) -> None:
                 f"paper's own model gave for it, one of {PAPER_MODEL}")
         if c.paper_model != "not stated" and not c.paper_model_quote.strip():
             bad(f"paper_model = {c.paper_model!r} needs paper_model_quote")
+        if c.predictive is not None and c.no_band.strip():
+            bad("a row with a band (predictive) gives no no_band reason")
     elif c.paper_model:
         bad(f"paper_model is for kind 'measurement' rows, not kind {c.kind!r}")
+    if c.kind != "measurement" and (c.predictive is not None or c.no_band):
+        bad(f"predictive and no_band are for kind 'measurement' rows, not kind {c.kind!r}")
+    if c.predictive_claim is not None and (c.predictive is None or c.measure is None):
+        bad("predictive_claim is for a row whose band (predictive) is of its measure")
     if c.valid is not None and not c.valid_reason.strip():
         bad("valid needs valid_reason (what the check tests)")
     if c.requires:
@@ -565,6 +587,13 @@ def sensitivity(c: Claim) -> dict | None:
     return {k: float(v) for k, v in _eval(c.sensitivity).items()}
 
 
+def posterior(c: Claim) -> dict | None:
+    """{quantile: flexwing's value} under the calibrated posterior, for a row that gives them."""
+    if c.posterior is None:
+        return None
+    return {k: float(v) for k, v in _eval(c.posterior).items()}
+
+
 def readings(c: Claim) -> dict | None:
     """{reading: flexwing's value} for a row whose text admits several readings."""
     if c.readings is None:
@@ -584,11 +613,18 @@ def is_valid(c: Claim) -> bool | None:
 
 
 def predictive(c: Claim) -> tuple[float, float] | None:
-    """The model's 95 % predictive interval (low, high) for a measurement row, when given."""
+    """The calibrated model's 95 % band (low, high) for a measurement row, when given."""
     if c.predictive is None:
         return None
     lo, hi = _eval(c.predictive)
     return float(lo), float(hi)
+
+
+def no_band(c: Claim) -> str:
+    """Why a measurement row has no 95 % band ("" for a row with one, or not a measurement)."""
+    if c.kind != "measurement" or c.predictive is not None:
+        return ""
+    return c.no_band.strip()
 
 
 def testable(c: Claim) -> bool:
@@ -700,9 +736,12 @@ def _evaluate(claims) -> pd.DataFrame:
     Columns: id, role, kind, origin, root, section (as in the registry), where (the section in
     words), quote, paper, unit, flexwing, measure, verdict, factor (flexwing / paper),
     difference (flexwing - paper), threshold, threshold source, verdict at half / double the
-    threshold, paper's model (measurement rows), readings, pi95 low / high, tolerance (the rule
-    in words), tol_reason, sensitivity (the verdict under the text's open choices), audit,
-    computed by, note.
+    threshold, tumbling only (the value over the tumbling flights, :func:`_tumbling_cell`),
+    valid / valid reason (the validity rule's finding), paper's model (measurement rows),
+    readings, pi95 low / high, tolerance (the rule in words), tol_reason, sensitivity (the
+    verdict under another choice of the text or the model), posterior (the value's quantiles
+    under the calibrated posterior), audit, computed by, note, verdict 95% and no band (why)
+    (measurement rows).
 
     A row exactly as the registry holds it is read from the evaluated registry; any other
     (a changed or new row, as the tests make) is evaluated here."""
@@ -711,19 +750,93 @@ def _evaluate(claims) -> pd.DataFrame:
     return _frame(rows)
 
 
-def _row(c: Claim) -> dict:
-    sens_text = read_text = ""
-    val = meas = valid = None
-    pi = None
-    at = {}
-    try:
+def _finite_value(v) -> bool:
+    return v is not None and (isinstance(v, formatting.Estimate) or math.isfinite(v))
+
+
+def tumbling_validity(c: Claim, value, reads, read: set) -> dict | None:
+    """The validity rule (``criteria.OUTSIDE_RULE``) for claim row ``c``, whose value (and
+    readings ``reads``) came from the spanwise sweeps ``read`` ({(family, model)}, recorded by
+    ``checks.reading_flights``): the row is judged again inside ``criteria.tumbling_only``,
+    and at each threshold scale (1, then ``THRESHOLD_SCALES``) its verdict stands only where
+    both judgements agree. None when the row reads no flights (or is not a claim).
+
+    Returns {"value": the value over the tumbling flights (None when nothing is left to
+    judge), "moved": whether the non-tumbling flights move the value, "valid": {scale name
+    ("verdict", "half", "double"): bool}, "text": the rule's finding in words}."""
+    if c.role != "claim" or not read or not _finite_value(value):
+        return None
+    with criteria.tumbling_only():
+        try:
+            tval, treads = compute(c), readings(c)
+        except ValueError:  # nothing left to judge
+            tval, treads = None, None
+    ok = _finite_value(tval)
+    valid = {}
+    for name, scale in (("verdict", 1.0), *THRESHOLD_SCALES.items()):
+        valid[name] = ok and (verdict(c, value, scale, reads)[0]
+                              == verdict(c, tval, scale, treads)[0])
+    moved = not ok or tval != value
+    off = []
+    for fam, model in sorted(read):
+        nt = checks.non_tumbling(fam, model)
+        if len(nt):
+            lo, hi = nt["ratio"].min(), nt["ratio"].max()
+            span = f"{lo:g}" if lo == hi else f"{lo:g}-{hi:g}"
+            off.append(f"{len(nt)} {fam.replace('_', '-')} design{'s' if len(nt) > 1 else ''} "
+                       f"({checks.model_words(model)}, ratio {span})")
+    if not off:
+        text = "tumbling test: every flight it reads tumbles"
+    elif not moved:
+        text = (f"tumbling test: of the flights it reads, {', '.join(off)} land without "
+                f"tumbling; they do not move its value")
+    else:
+        shown = (f"{scorecard_value(c, tval)} ({verdict(c, tval, 1.0, treads)[0]})" if ok
+                 else "nothing left to judge")
+        text = (f"tumbling test: of the flights it reads, {', '.join(off)} land without "
+                f"tumbling; over the tumbling flights only: {shown}"
+                + ("" if valid["verdict"] else
+                   f"; the verdict rests on wings the model fails to tumble ({OUTSIDE})"))
+    return {"value": tval if ok else None, "moved": moved, "valid": valid, "text": text}
+
+
+def judge(c: Claim) -> dict:
+    """Everything the scorecard computes for row ``c``: {"value", "readings", "valid" (the
+    row's ``valid`` expression), "tumbling" (:func:`tumbling_validity`), "verdict", "factor",
+    "at" ({scale name: verdict})}. Raises what the row's computation raises."""
+    with checks.reading_flights() as read:
         val = compute(c)
         reads = readings(c)
-        valid = is_valid(c) if val is not None else None
-        v, f = verdict(c, val, 1.0, reads, valid)
-        at = {k: verdict(c, val, s, reads, valid)[0] for k, s in THRESHOLD_SCALES.items()}
+    valid = is_valid(c) if val is not None else None
+    tumb = tumbling_validity(c, val, reads, read)
+
+    def ok(name):
+        if tumb is not None and not tumb["valid"][name]:
+            return False
+        return valid
+
+    v, f = verdict(c, val, 1.0, reads, ok("verdict"))
+    at = {k: verdict(c, val, s, reads, ok(k))[0] for k, s in THRESHOLD_SCALES.items()}
+    return {"value": val, "readings": reads, "valid": valid, "tumbling": tumb, "verdict": v,
+            "factor": f, "at": at}
+
+
+def _row(c: Claim) -> dict:
+    sens_text = read_text = post_text = ""
+    val = meas = valid = None
+    pi = None
+    tumb = None
+    at = {}
+    try:
+        j = judge(c)
+        val, reads, tumb = j["value"], j["readings"], j["tumbling"]
+        valid = j["valid"]
+        if tumb is not None:  # the validity rule: the row read flights
+            valid = valid is not False and tumb["valid"]["verdict"]
+        v, f, at = j["verdict"], j["factor"], j["at"]
         meas = measure(c, val) if val is not None else None
         sens_text = _choices_text(sensitivity(c), c)
+        post_text = "; ".join(f"{k}: {_sig(v)}" for k, v in (posterior(c) or {}).items())
         read_text = _choices_text(reads, c)
         pi = predictive(c)
         err = ""
@@ -739,28 +852,78 @@ def _row(c: Claim) -> dict:
         "verdict at half": at.get("half", v), "verdict at double": at.get("double", v),
         "paper's model": c.paper_model, "paper's model quote": c.paper_model_quote,
         "readings": read_text, "valid": "" if valid is None else ("yes" if valid else "no"),
-        "valid reason": c.valid_reason, "requires": c.requires,
+        "valid reason": "; ".join(t for t in (c.valid_reason, tumb and tumb["text"]) if t),
+        "tumbling only": _tumbling_cell(c, tumb), "requires": c.requires,
         "pi95 low": None if pi is None else pi[0], "pi95 high": None if pi is None else pi[1],
         "tolerance": c.tolerance_text() if c.role != "setting" else "",
-        "tol_reason": c.tol_reason, "sensitivity": sens_text, "audit": c.audit,
-        "computed by": c.compute or "", "note": err or c.note,
+        "tol_reason": c.tol_reason, "sensitivity": sens_text, "posterior": post_text,
+        "audit": c.audit, "computed by": c.compute or "", "note": err or c.note,
         "verdict 95%": "" if pi is None else verdict_95(c, pi),
+        "no band (why)": no_band(c),
     }
 
 
+def _tumbling_cell(c: Claim, tumb: dict | None) -> str:
+    """The scorecard's "tumbling only" cell: empty for a row that reads no flights; "same"
+    when its flights all tumble or the others do not move its value; else its value over the
+    tumbling flights and the verdict there ("none left" when nothing is left to judge)."""
+    if tumb is None:
+        return ""
+    if not tumb["moved"]:
+        return "same"
+    if tumb["value"] is None:
+        return "none left"
+    return f"{scorecard_value(c, tumb['value'])} ({'holds' if c.holds(tumb['value']) else 'fails'})"
+
+
 def stated_interval(c: Claim) -> tuple[float, float]:
-    """The paper's number as an interval: its range; the band its wording gives ("of the order
-    of": a factor 3 either way); else the point value twice."""
-    if c.form == "range" or c.rule in ("order", "nearly_order"):
+    """The values the paper's statement allows, as an interval: its range; the band its wording
+    gives ("of the order of": a factor 3 either way); a bound (form upper / lower): the
+    half-line up to or from the bound as stated (``Claim.interval``); else (≈ a value, a
+    printed number, a count or a yes/no) the point value twice. A row whose band is of its
+    ``measure`` gives the measure's allowed values in ``predictive_claim`` instead."""
+    if c.predictive_claim is not None:
+        lo, hi = _eval(c.predictive_claim)
+        return float(lo), float(hi)
+    if c.form in ("range", "upper", "lower") or c.rule in ("order", "nearly_order"):
         return c.interval()
     return (c.value, c.value)
 
 
 def verdict_95(c: Claim, pi: tuple[float, float]) -> str:
-    """"consistent at 95 %" when the paper's number (:func:`stated_interval`) meets the 95 %
-    predictive interval ``pi`` of a measurement row, else "inconsistent at 95 %"."""
+    """The one rule of the second verdict of a measurement row: "consistent at 95 %" when the
+    calibrated model's 95 % band ``pi`` (the predictive interval of a measured number, or the
+    2.5-97.5 % quantiles over the posterior draws of the trend or comparison the row rests on)
+    meets the values the paper's statement allows (:func:`stated_interval`: its value, range,
+    or the side of its bound), else "inconsistent at 95 %"."""
     lo, hi = stated_interval(c)
     return "consistent at 95 %" if (pi[0] <= hi and lo <= pi[1]) else "inconsistent at 95 %"
+
+
+def missing_bands(df: pd.DataFrame) -> list[tuple[str, str]]:
+    """(id, what) for each measurement row of a scorecard table (the committed CSV read as text,
+    or :func:`scorecard_table`) that has neither a 95 % band with its verdict nor a reason in
+    "no band (why)", or has both, or a band without its verdict."""
+    cols = ("pi95 low", "pi95 high", "verdict 95%", "no band (why)")
+    absent = [col for col in cols if col not in df]
+    if absent:
+        return [("(table)", f"no column {col!r}") for col in absent]
+
+    def filled(v):
+        return not (v is None or (isinstance(v, float) and not math.isfinite(v))
+                    or not str(v).strip())
+
+    out = []
+    for _, r in df[df["kind"] == "measurement"].iterrows():
+        band = filled(r["pi95 low"]) and filled(r["pi95 high"])
+        why = filled(r["no band (why)"])
+        if not band and not why:
+            out.append((r["id"], "neither a 95 % band nor a reason for none"))
+        elif band and why:
+            out.append((r["id"], "a 95 % band and a reason for none"))
+        elif band and not filled(r["verdict 95%"]):
+            out.append((r["id"], "a 95 % band without its verdict"))
+    return out
 
 
 # ------------------------------------------------------------------ the paper's numbers
@@ -929,11 +1092,36 @@ def load_sensitivity() -> pd.DataFrame:
         with studies.coupled.case(*choice):
             cells = []
             for c in rows:
-                value = compute(c)
-                v, _ = verdict(c, value, 1.0, readings(c), is_valid(c))
-                cells.append(f"{v} ({scorecard_value(c, value)})")
+                j = judge(c)
+                cells.append(f"{j['verdict']} ({scorecard_value(c, j['value'])})")
             table[name] = cells
     return pd.DataFrame(table)
+
+
+@persistent
+def validity_sensitivity() -> pd.DataFrame:
+    """The validity rule (``criteria.OUTSIDE_RULE``) under each tumbling test of
+    ``criteria.TUMBLING_TESTS``: one row per test (half-turns before landing), with the claim
+    rows it puts outside the model's validity and those whose value the non-tumbling flights
+    move while their verdict stands. Only the rows that read flights are judged again."""
+    df = _evaluate_all()
+    reading = [get(i) for i in df.loc[(df["tumbling only"] != "") & (df["role"] == "claim"),
+                                       "id"]]
+    rows = []
+    for n in criteria.TUMBLING_TESTS:
+        with criteria.tumbling_test(n):
+            outside, part = [], []
+            for c in reading:
+                j = judge(c)
+                if j["verdict"] == OUTSIDE:
+                    outside.append(c.id)
+                elif j["tumbling"] is not None and j["tumbling"]["moved"]:
+                    part.append(c.id)
+        rows.append({"tumbling test (half-turns)": n,
+                     "flexwing's": n == criteria.MIN_HALF_TURNS,
+                     "outside the model's validity": ", ".join(outside) or "none",
+                     "evidence in part, verdict stands": ", ".join(part) or "none"})
+    return pd.DataFrame(rows)
 
 
 def format_verdict(row) -> str:
@@ -963,12 +1151,13 @@ def phrase(claim_id: str, if_true: str, if_false: str) -> str:
 # ------------------------------------------------------------------ the reviewed scorecard
 #: The committed scorecard's columns. The ones a claim row must fill (a test checks): kind,
 #: measure (unless it needs data), threshold, threshold source, the verdicts at half and
-#: double the threshold. pi95 low/high are filled for measurement rows with ``predictive``, and
-#: "verdict 95%" says whether the paper's number lies inside that interval.
+#: double the threshold. pi95 low/high are filled for measurement rows with ``predictive``,
+#: "verdict 95%" says whether the paper's statement meets that band (:func:`verdict_95`), and
+#: every other measurement row says in "no band (why)" why it has none (:func:`missing_bands`).
 SCORECARD_COLUMNS = ("id", "role", "kind", "root", "paper", "unit", "flexwing", "measure",
                      "compare", "threshold", "threshold source", "verdict", "verdict at half",
-                     "verdict at double", "paper's model", "pi95 low", "pi95 high",
-                     "verdict 95%")
+                     "verdict at double", "tumbling only", "paper's model", "pi95 low",
+                     "pi95 high", "verdict 95%", "no band (why)")
 REQUIRED_COLUMNS = ("kind", "measure", "threshold", "threshold source", "verdict at half",
                     "verdict at double")
 
