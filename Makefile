@@ -146,8 +146,9 @@ test-py: $(STAMP)
 # page, a chapter of figures and equations, the scorecard and an API page, about a fifth of
 # the book) with the title page and contents, and fails on any text of those pages' HTML that
 # their PDF lacks or any table, figure or equation past the printed column (tools/make_pdf.py).
-# The whole book (`make pdf`, about 380 pages) takes about four times as long;
-# `make test-browser PDF_PAGES=` prints all of it.
+# The whole book (`make pdf`, about 400 pages) takes about five times as long (4 min 49 s with
+# nice on a loaded two-core machine); `make test-browser PDF_PAGES=` prints all of it, as
+# .ci/run does.
 PDF_PAGES ?= intro,designs,spanwise,scorecard,api_registry
 test-browser: $(STAMP) $(AXE_JS)
 	@test -f book/_build/html/index.html || $(MAKE) book
