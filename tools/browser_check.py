@@ -32,7 +32,8 @@ then every page again in a phone's window, 390 x 844 (:data:`PHONE`):
 * the root discrepancies' table (scorecard) is a stack of cards at 390 px: every row a block no
   wider than the window, every value headed by its column's name;
 
-then the search page must find "Cauchy", the scorecard must filter, sort and scroll to a
+then the search page must find "Cauchy", the scorecard must filter, sort, keep its header in
+view while its rows scroll (2000 px down) and scroll to a
 claim's permalink, and no exported notebook (book/_notebooks) keeps a raw MyST role or directive
 in its markdown. Each failure names the page and the element (table
 caption or id, image file, the formula's source). Screenshots at 1400 x 900 go to
@@ -280,6 +281,16 @@ SCORECARD_JS = r"""async () => {
   const sorted = [...ids].sort((a, b) => b.localeCompare(a));
   if (first !== sorted[0]) out.push(`sorting by id descending starts with ${first}, not ${sorted[0]}`);
   dt.order([]).draw();
+  // the header stays in view (DataTables' FixedHeader) while the rows scroll under it
+  window.scrollTo(0, table.getBoundingClientRect().top + window.scrollY + 2000);
+  await new Promise(r => setTimeout(r, 500));
+  const floating = document.querySelector('table.fixedHeader-floating');
+  const fr = floating && floating.getBoundingClientRect();
+  if (!fr || fr.bottom <= 0 || fr.top > 150 || !/verdict/.test(floating.innerText))
+    out.push('scrolled 2000 px into the table, its header is not in view' +
+             (fr ? ` (floating header at ${Math.round(fr.top)} px)` : ''));
+  window.scrollTo(0, 0);
+  await new Promise(r => setTimeout(r, 200));
   if (table.querySelectorAll('td mjx-container').length === 0)
     out.push('no typeset formula in the table');
   if (table.querySelectorAll('td .math:not(:has(mjx-container))').length)
@@ -540,9 +551,10 @@ def main(build=Path("book/_build/html"), shots=Path("book/_build/screenshots")) 
         print(f"blocked {len(blocked)} off-machine requests (network off): "
               f"{sorted(blocked)[:5]}")
     failures += check_notebooks(build.resolve().parent.parent.parent)
+    names = [s[2] for s in SHOTS] + [s[1] for s in PHONE_SHOTS] + ["phone-roots"] + \
+        ["phone-enlarged-" + s[1][6:] for s in PHONE_SHOTS]
     print(f"screenshots in {shots}: "
-          f"{', '.join(s[2] + '.png' for s in SHOTS)}, {', '.join(s[1] + '.png' for s in PHONE_SHOTS)}, "
-          f"phone-roots.png, {', '.join('phone-enlarged-' + s[1][6:] + '.png' for s in PHONE_SHOTS)}")
+          f"{', '.join(n + '.png' for n in names if (shots / (n + '.png')).exists())}")
     if soft is not failures:
         for f in soft:
             print("WARN", f, file=sys.stderr)
