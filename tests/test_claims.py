@@ -448,3 +448,19 @@ def test_monotonic_tolerates_the_noise_floor():
     assert criteria.monotonic_sign(x, noisy, floor=1e-6) == -1
     assert criteria.monotonic_sign(x[:3], [1.0, 1.0 + 1e-9, 1.0], floor=1e-6) == 0  # all ties
     assert criteria.counter_step(x, noisy, -1) == pytest.approx(1e-9)
+
+
+def test_descent_bias_rows_are_the_ones_calibration_removes():
+    """A row restates the descent-angle bias only if the calibration that removes that bias
+    (coefficients fitted to the control) leaves it consistent at 95 %; a row that stays
+    inconsistent carries another discrepancy (the 0.75 wing's: the missing tip gain) and is
+    filed under that one. Rows without a predictive interval are not judged here."""
+    score = claims.evaluate()
+    banded = score[score["verdict 95%"] != ""]
+    bias = banded[banded["root"] == "descent_bias"]
+    assert len(bias) >= 2
+    assert set(bias["verdict 95%"]) == {"consistent at 95 %"}, bias[["id", "verdict 95%"]]
+    tips = banded[banded["id"].isin(["flight.tips075.beta", "flight.tips075.range",
+                                     "flight.loo.tips075"])]
+    assert set(tips["verdict 95%"]) == {"inconsistent at 95 %"}
+    assert set(tips["root"]) == {"no_tip_gain"}

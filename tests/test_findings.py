@@ -378,3 +378,20 @@ def test_pages_print_values_as_the_committed_scorecard_rounds_them():
     score = claims.evaluate()
     html = scorecard.tool_html(score[score["id"] == "flight.improvement"])
     assert "5.619" not in html and "10⁻⁶" not in html
+
+
+def test_formula_checks_are_counted_apart_from_results():
+    """The paper's claims split into checks of printed formulas and results, each counted
+    once, and the front page's sentence names the formula checks apart."""
+    score = claims.evaluate()
+    k = claims.counts_by_kind(score)
+    assert k["formula"]["claims"] + k["results"]["claims"] == k["paper"]["claims"]
+    assert k["formula"]["claims"] > 0 and k["results"]["claims"] > 0
+    formula_ids = {c.id for c in claims.load() if c.role == "claim" and c.is_formula}
+    assert "design.Cy_formula" in formula_ids and "flight.control.beta" not in formula_ids
+    text = findings.counts_sentence(score)
+    assert f"{k['formula']['claims']} check a printed formula" in text
+    assert f"The other {k['results']['claims']} test" in text
+    moved = score.copy()
+    moved.loc[moved["id"] == "design.Cy_formula", "formula"] = False
+    assert claims.counts_by_kind(moved)["formula"]["claims"] == k["formula"]["claims"] - 1

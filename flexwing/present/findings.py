@@ -443,25 +443,40 @@ def counts(score: pd.DataFrame) -> dict:
 
 
 def counts_sentence(score: pd.DataFrame) -> str:
-    """The counts by kind in one paragraph of MyST prose."""
+    """The counts by kind in one paragraph of MyST prose: the checks of printed formulas
+    first and apart, then the paper's results by kind."""
     c = counts(score)
     k = c["by_kind"]
+    f, r = k["formula"], k["results_by_kind"]
     other = [(k["paper"][v], v) for v in ("ambiguous reading", "not testable with this model",
                                           "outside the model's validity", "needs data")
              if k["paper"][v]]
     tail = "; ".join(f"{n} *{v}*" for n, v in other)
+    n_results = k["results"]["claims"]
+    parts = [f"{r['erratum']['claims']} check numbers of its text for slips, of which "
+             f"{r['erratum']['differs']} are confirmed errata (**differs**) and "
+             f"{r['erratum']['reproduced']} turn out right"]
+    if r["judgement"]["claims"]:
+        parts.append(f"{r['judgement']['claims']} set a judgement of the paper's against its "
+                     f"own numbers: {r['judgement']['differs']} not borne out (**differs**), "
+                     f"{r['judgement']['reproduced']} borne out")
+    parts.append(f"{r['model']['claims']} test results of its own model and derivations: "
+                 f"{r['model']['reproduced']} **reproduced**, {r['model']['differs']} "
+                 f"**differ**")
+    parts.append(f"{r['measurement']['claims']} set a measurement against the model: "
+                 f"{r['measurement']['reproduced']} **reproduced**, "
+                 f"{r['measurement']['differs']} **differ** "
+                 f"({k['measurement_missed_by_paper_model']} of them measurements the paper "
+                 f"says its own model misses too)")
     return (
         f"Of the paper's {c['claims']} claims (the {c['restatements']} rows that restate one of "
-        f"{c['roots']} root discrepancies counted once, through the root): "
-        f"{k['erratum']['claims']} check its text for slips, of which "
-        f"{k['erratum']['differs']} are confirmed errata (**differs**) and "
-        f"{k['erratum']['reproduced']} turn out right; {k['model']['claims']} test its own "
-        f"model and derivations: {k['model']['reproduced']} **reproduced**, "
-        f"{k['model']['differs']} **differ**; {k['measurement']['claims']} set a measurement "
-        f"against the model: {k['measurement']['reproduced']} **reproduced**, "
-        f"{k['measurement']['differs']} **differ** "
-        f"({k['measurement_missed_by_paper_model']} of them measurements the paper says its "
-        f"own model misses too)" + (f"; and {tail}" if tail else "") + ".")
+        f"{c['roots']} root discrepancies counted once, through the root), {f['claims']} check "
+        f"a printed formula against flexwing's derivation and are counted apart: "
+        f"{f['reproduced']} agree, {f['differs']} differ (**differs**), "
+        f"{k['formula_by_kind']['erratum']['differs']} of them slips of the text (errata) and "
+        f"{k['formula_by_kind']['model']['differs']} terms of the paper's model that its "
+        f"derivation does not give. The other {n_results} test what the paper states and finds: "
+        + "; ".join(parts) + (f"; and {tail}" if tail else "") + ".")
 
 
 def findings(score: pd.DataFrame, folds: dict | None = None,
@@ -532,11 +547,13 @@ def in_short(score: pd.DataFrame) -> str:
         f"{'as much as' if r.holds('coupled.significant_decrease') else 'less than'} measured "
         f"({_sig4(r.value('coupled.significant_decrease'))}×, "
         f"{verdict_words(r.verdict('coupled.significant_decrease'))}) ({{doc}}`spanwise`).")
-    k = scorecard_counts(score)["by_kind"]["erratum"]
+    by = scorecard_counts(score)["by_kind"]
+    f, k = by["formula"], by["results_by_kind"]["erratum"]
     b = r.value("flight.control.beta")
     text_line = (
-        f"**The text and the control.** {k['differs']} of {k['claims']} checks of the paper's "
-        f"formulas and numbers confirm a slip; flexwing's rigid model descends at {b:.1f}°, "
+        f"**The text and the control.** {f['differs']} of {f['claims']} printed formulas "
+        f"differ from their derivation, and {k['differs']} of {k['claims']} checks of the "
+        f"paper's numbers confirm a slip; flexwing's rigid model descends at {b:.1f}°, "
         f"not the 43° the paper's matched, until its coefficients are fitted to the control "
         f"({{doc}}`calibration`).")
     return "\n".join(f"- {x}" for x in (gain_line, loss_line, text_line))
@@ -565,6 +582,7 @@ def thesis(score: pd.DataFrame) -> str:
 #: with their words.
 GROUP_WORDS = {
     "erratum": "checks of the paper's text for slips",
+    "judgement": "the paper's judgements against its numbers",
     "model": "the paper's model and derivations",
     "measurement": "measurements against the model",
     "extension": "flexwing's extensions",

@@ -36,7 +36,9 @@ BADGE = {"reproduced": "bdg-success", "differs": "bdg-danger", "needs data": "bd
          "error": "bdg-dark", "input": "bdg-secondary", "setting": "bdg-secondary",
          "definition": "bdg-secondary", "calibrated": "bdg-info"}
 #: The kinds of claim, in the order the summaries show them, and their names for readers.
-KIND_WORDS = {"erratum": "errata in the paper's text", "model": "the paper's model and "
+KIND_WORDS = {"erratum": "errata in the paper's text",
+              "judgement": "the paper's judgements against its own numbers",
+              "model": "the paper's model and "
               "derivations", "measurement": "measurements against a model",
               "extension": "flexwing's extensions", "peer": "a published peer model"}
 
@@ -335,14 +337,18 @@ def summary_markdown(score: pd.DataFrame) -> str:
 
 
 def kind_summary(score: pd.DataFrame) -> pd.DataFrame:
-    """The claim verdicts by kind of claim (the paper's three kinds, their total, then
+    """The claim verdicts by kind of claim (the paper's kinds, their total split into the
+    checks of printed formulas and the results, then
     flexwing's extensions and the peer model), a root discrepancy counted once
     (:func:`flexwing.registry.claims.counts_by_kind`). Verdict columns that are zero in every
     row are left out."""
 
     c = counts_by_kind(normalise(score))
-    order = [("erratum", "errata"), ("model", "the paper's model"),
-             ("measurement", "measurements"), ("paper", "**the paper, all kinds**"),
+    order = [("erratum", "errata"), ("judgement", "the paper's judgements"),
+             ("model", "the paper's model"), ("measurement", "measurements"),
+             ("paper", "**the paper, all kinds**"),
+             ("formula", "of which: printed formulas against derivations"),
+             ("results", "of which: results"),
              ("extension", "*flexwing's extensions*"), ("peer", "*peer model*")]
     rows = [{"kind": name, **c[k]} for k, name in order if c[k]["claims"]]
     df = pd.DataFrame(rows)

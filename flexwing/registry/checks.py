@@ -312,10 +312,26 @@ def chordwise_I_range_sensitivity() -> dict:
 
 
 def transient_knee_scales() -> dict:
-    """The simulated transient's knee in flexwing's I* and on the tabulated scale."""
+    """The simulated transient's knee on the two scales of I* the text admits (the readings of
+    ``chord.transition_sim``): flexwing's, I/(rho L W^4) with I from the stated mass and
+    geometry (the control's thin plate, m W^2/12), the scale on which the paper's own
+    scaling law places its crossover; and the paper's tabulated scale, on which its Fig. 6(c)
+    and its "transition ~ 4.0" are read (the control at the tabulated 3.60, every wing scaled
+    by the one factor 3.60 / flexwing's control I*)."""
     knee = transient_knee()
     scale = quoted.value("table1.I_star") / designs.control().I_star
-    return {"flexwing's I*": knee, "tabulated scale (control = 3.60)": knee * scale}
+    return {"flexwing's I* (stated mass and geometry)": knee,
+            f"the paper's tabulated scale (control = {quoted.value('table1.I_star'):g})":
+            knee * scale}
+
+
+def transient_knee_scale_window() -> dict:
+    """The factors on flexwing's I* for which the knee lies inside the paper's "≈ 4.0" (the
+    tolerance rule's ±10 %), and the tabulated scale's factor: where the verdict turns."""
+    knee = transient_knee()
+    lo, hi = (v / knee for v in (0.9 * 4.0, 1.1 * 4.0))
+    return {"factor from": lo, "factor to": hi,
+            "tabulated factor": quoted.value("table1.I_star") / designs.control().I_star}
 
 
 def sharp_split() -> float:

@@ -10,11 +10,15 @@ The rows live in ``data/claims.toml``, one ``[[claim]]`` table each::
     unit       the unit of value ("1" when dimensionless)
     kind       what the row is about (required on rows of role claim and calibrated):
                "erratum"     a typesetting, unit or arithmetic slip in the paper's text;
+               "judgement"   a judgement of the paper's that its own numbers can be set
+                             against ("this ratio agrees with ..."), or a tension between two
+                             of its statements that no slip need explain: "differs" says the
+                             numbers do not bear it out, not that a slip is confirmed;
                "model"       a result of the paper's own model or derivation;
                "measurement" a measured number set against a model (needs ``paper_model``);
                "extension"   a statement about flexwing's own models beyond the paper;
                "peer"        a comparison with a published peer model or code.
-               Only rows of the first three kinds are the paper's scorecard.
+               Only rows of the first four kinds are the paper's scorecard.
     form       "value" (default), "upper" (paper: below value), "lower" (above value),
                "range" (between low and high)
     hedge      the paper's wording, which sets the tolerance by the one rule below
@@ -55,6 +59,9 @@ The rows live in ``data/claims.toml``, one ``[[claim]]`` table each::
                value is flexwing's number in ``unit``; absent when the text alone cannot give it
     sensitivity  optional expression returning {choice: value}: the verdict's dependence on a
                choice the text leaves open (shown next to the verdict)
+    formula    optional (true/false): the row checks a printed formula (or flexwing's
+               transcription of one) against flexwing's derivation, not a result; default: its
+               unit starts "derived / printed". The counts show these checks apart
     audit      optional: the row records a place where the paper disagrees with itself
     note       optional: what the comparison means
 
@@ -255,6 +262,7 @@ class Claim:
     compute: str | None = None
     sensitivity: str | None = None
     audit: str = ""
+    formula: bool | None = None
     note: str = ""
     printed: str | None = None  # the value as the paper prints it (for the implied tolerance)
     aliases: tuple = field(default_factory=tuple)
@@ -266,6 +274,14 @@ class Claim:
     def origin(self) -> str:
         """"paper", "extension" or "peer": whose statement the row tests (from ``kind``)."""
         return self.kind if self.kind in ("extension", "peer") else "paper"
+
+    @property
+    def is_formula(self) -> bool:
+        """True when the row checks a printed formula (or flexwing's transcription of one)
+        against a derivation (``formula``, default: a unit "derived / printed ...")."""
+        if self.formula is not None:
+            return bool(self.formula)
+        return self.unit.startswith("derived / printed")
 
     @property
     def comparison(self) -> str:
@@ -479,6 +495,9 @@ def _check(c: Claim, roots: dict | None = None) -> None:
             bad(f"side is for a range (form 'range'), not form {c.form!r}")
         if not c.threshold_source:
             bad("side needs threshold_source: why the question is one-sided")
+    if c.role == "claim" and c.is_formula and c.kind not in ("erratum", "model"):
+        bad(f"a formula check (formula, or a unit 'derived / printed') is kind 'erratum' or "
+            f"'model', not {c.kind!r}")
     if c.tie and c.tie not in criteria.TIES:
         bad(f"tie = {c.tie!r} is not one of {tuple(criteria.TIES)}")
     if c.root and roots is not None and c.root not in roots:
@@ -810,6 +829,7 @@ def _row(c: Claim) -> dict:
         at = dict.fromkeys(THRESHOLD_SCALES, "error")
     return {
         "id": c.id, "role": c.role, "kind": c.kind or "", "origin": c.origin, "root": c.root,
+        "formula": c.is_formula,
         "section": c.section, "where": section_words(c.section), "quote": c.quote,
         "paper": c.stated, "unit": c.unit, "flexwing": val, "measure": meas, "verdict": v,
         "factor": f, "difference": difference(c, val), "compare": c.comparison,
@@ -895,8 +915,11 @@ def counted(df: pd.DataFrame) -> pd.Series:
 
 def counts_by_kind(df: pd.DataFrame | None = None) -> dict:
     """{kind: {"claims": n, verdict: n, ...}} for the claim rows of each kind (a root counted
-    once), plus "paper" (the three paper kinds together) and "restatements" (claim rows folded
-    into their root's lead). The front page and the scorecard read this; one place counts."""
+    once), plus "paper" (the paper's kinds together), "formula" and "results" (the paper's
+    claims that check a printed formula against flexwing's derivation, and all the others,
+    counted apart; "formula_by_kind" / "results_by_kind" split each by kind) and
+    "restatements" (claim rows folded into their root's lead). The front page and the
+    scorecard read this; one place counts."""
     df = evaluate() if df is None else df
     cl = df[df["role"] == "claim"]
     once = cl[counted(cl)]
@@ -908,6 +931,14 @@ def counts_by_kind(df: pd.DataFrame | None = None) -> dict:
 
     out = {k: tally(once[once["kind"] == k]) for k in KINDS}
     out["paper"] = tally(once[once["kind"].isin(PAPER_KINDS)])
+    formula = (once["formula"].astype(bool) if "formula" in once
+               else pd.Series(False, index=once.index))
+    paper = once["kind"].isin(PAPER_KINDS)
+    out["formula"] = tally(once[paper & formula])  # printed formulas against derivations
+    out["results"] = tally(once[paper & ~formula])  # everything else the paper states
+    out["formula_by_kind"] = {k: tally(once[(once["kind"] == k) & formula]) for k in PAPER_KINDS}
+    out["results_by_kind"] = {k: tally(once[(once["kind"] == k) & ~formula])
+                              for k in PAPER_KINDS}
     out["restatements"] = int((~counted(cl) & cl["kind"].isin(PAPER_KINDS)).sum())
     meas = once[once["kind"] == "measurement"]
     out["measurement_missed_by_paper_model"] = int(

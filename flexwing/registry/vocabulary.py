@@ -6,9 +6,9 @@ loading the registry and the models behind it (about 2 s)."""
 
 ROLES = ("claim", "input", "setting", "definition", "calibrated")
 ORIGINS = ("paper", "extension", "peer")
-#: What a row is about; the first three are the paper's scorecard.
-KINDS = ("erratum", "model", "measurement", "extension", "peer")
-PAPER_KINDS = KINDS[:3]
+#: What a row is about; the first four are the paper's scorecard.
+KINDS = ("erratum", "judgement", "model", "measurement", "extension", "peer")
+PAPER_KINDS = KINDS[:4]
 FORMS = ("value", "upper", "lower", "range")
 HEDGES = ("printed", "about", "order", "nearly_order", "exact", "bound")
 COMPARES = ("ratio", "difference", "none")
