@@ -318,7 +318,11 @@ def transient_knee_scales() -> dict:
     scaling law places its crossover; and the paper's tabulated scale, on which its Fig. 6(c)
     and its "transition ~ 4.0" are read (the control at the tabulated 3.60, every wing scaled
     by the one factor 3.60 / flexwing's control I*)."""
-    knee = transient_knee()
+    return knee_readings(transient_knee())
+
+
+def knee_readings(knee: float) -> dict:
+    """{reading: value} of a knee ``knee`` in flexwing's I* (see :func:`transient_knee_scales`)."""
     scale = quoted.value("table1.I_star") / designs.control().I_star
     return {"flexwing's I* (stated mass and geometry)": knee,
             f"the paper's tabulated scale (control = {quoted.value('table1.I_star'):g})":
@@ -725,6 +729,11 @@ DETECTED_ROWS = {
     "chord.gradual_middle": lambda t: chordwise_slope_ratio("thick_middle", symmetric=True,
                                                             table=t),
 }
+
+
+#: The rows of ``DETECTED_ROWS`` whose text admits readings (the registry's ``readings``), and
+#: the readings of a detector variant's value.
+DETECTED_READINGS = {"chord.transition_sim": knee_readings}
 
 
 def detector_values():

@@ -1034,7 +1034,8 @@ def detector_sensitivity() -> pd.DataFrame:
     table = checks.detector_values()
     for cid in checks.DETECTED_ROWS:
         c = get(cid)
-        table[cid] = [f"{'reproduced' if c.holds(v) else 'differs'} ({v:.3g})"
+        reads = checks.DETECTED_READINGS.get(cid, lambda v: None)
+        table[cid] = [f"{verdict(c, v, 1.0, reads(v))[0]} ({v:.3g})"
                       if math.isfinite(v) else "not computable (too few tumbling wings)"
                       for v in table[cid]]
     return table
