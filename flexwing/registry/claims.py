@@ -1139,16 +1139,22 @@ def validity_sensitivity() -> pd.DataFrame:
     df = _evaluate_all()
     reading = [get(i) for i in df.loc[(df["tumbling only"] != "") & (df["role"] == "claim"),
                                        "id"]]
+    own = df[df["id"].isin([c.id for c in reading])]
     rows = []
     for n in criteria.TUMBLING_TESTS:
-        with criteria.tumbling_test(n):
+        if n == criteria.MIN_HALF_TURNS:  # flexwing's own test: the scorecard's verdicts
+            outside = list(own.loc[own["verdict"] == OUTSIDE, "id"])
+            part = list(own.loc[(own["verdict"] != OUTSIDE)
+                                & ~own["tumbling only"].isin(["", "same"]), "id"])
+        else:
             outside, part = [], []
-            for c in reading:
-                j = judge(c)
-                if j["verdict"] == OUTSIDE:
-                    outside.append(c.id)
-                elif j["tumbling"] is not None and j["tumbling"]["moved"]:
-                    part.append(c.id)
+            with criteria.tumbling_test(n):
+                for c in reading:
+                    j = judge(c)
+                    if j["verdict"] == OUTSIDE:
+                        outside.append(c.id)
+                    elif j["tumbling"] is not None and j["tumbling"]["moved"]:
+                        part.append(c.id)
         rows.append({"tumbling test (half-turns)": n,
                      "flexwing's": n == criteria.MIN_HALF_TURNS,
                      "outside the model's validity": ", ".join(outside) or "none",
