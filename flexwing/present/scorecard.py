@@ -353,7 +353,7 @@ def kind_summary(score: pd.DataFrame) -> pd.DataFrame:
     order = [("erratum", "errata"), ("judgement", "the paper's judgements"),
              ("model", "the paper's model"), ("measurement", "measurements"),
              ("paper", "**the paper, all kinds**"),
-             ("formula", "of which: printed formulas against derivations"),
+             ("formula", "of which: formula checks"),
              ("results", "of which: results"),
              ("extension", "*flexwing's extensions*"), ("peer", "*peer model*")]
     rows = [{"kind": name, **c[k]} for k, name in order if c[k]["claims"]]
