@@ -636,7 +636,18 @@ def predictive(c: Claim) -> tuple[float, float] | None:
     if c.predictive is None:
         return None
     lo, hi = _eval(c.predictive)
-    return float(lo), float(hi)
+    return _on_quantum(c, float(lo)), _on_quantum(c, float(hi))
+
+
+def _on_quantum(c: Claim, v: float) -> float:
+    """``v`` rounded to the resolution at which the row's own value is recorded
+    (:func:`_quantum`): a band's end is a quantile of flights, each carrying the integration's
+    noise, and is printed no finer than the value (a tip gain of -0.0025 % from flights that
+    agree to 1e-5 is 0 at the row's resolution; perturbed numerics moved its third decimal)."""
+    q = _quantum(c)
+    if not (q > 0 and math.isfinite(v)):
+        return v
+    return float(f"{round(v / q) * q:.12g}") + 0.0  # 5000 * 0.0002 is 1.0000000000000002
 
 
 def no_band(c: Claim) -> str:
@@ -708,8 +719,8 @@ def _sig(x: float | None, digits: int = 3) -> str:
 def _choices_text(sens: dict | None, c: Claim) -> str:
     if not sens:
         return ""
-    return "; ".join(f"{k}: {_sig(v)} ({'holds' if c.holds(v) else 'fails'})"
-                     for k, v in sens.items())
+    return "; ".join(f"{k}: {scorecard_value(c, v)} ({'holds' if c.holds(v) else 'fails'})"
+                     for k, v in sens.items())  # rounded as the row's own value
 
 
 def evaluate(claims=None) -> pd.DataFrame:
