@@ -317,8 +317,10 @@ def table_markdown(score: pd.DataFrame, roles=("claim",), see: bool = True,
     return "\n".join(lines)
 
 
-#: Column heads of the summary tables, short enough for the text column.
-SHORT_HEADS = {"section of the paper": "section", "ambiguous reading": "ambiguous",
+#: Column heads of the summary tables, short enough for the text column (soft hyphens let the
+#: two longest words break: the front page's table of eight columns was 805 px in 784).
+SHORT_HEADS = {"section of the paper": "section", "reproduced": "repro\u00adduced",
+               "ambiguous reading": "ambi\u00adguous",
                "not testable with this model": "not testable",
                "outside the model's validity": "outside validity"}
 
