@@ -252,6 +252,19 @@ CARDS_JS = r"""(width) => {
   return out;
 }"""
 
+#: On the page a claim's permalink opened: the marked row's first line must be the element
+#: seen there (not a floating header or the page's bar drawn over it).
+PERMALINK_JS = r"""() => {
+  const r = document.querySelector('tr.flexwing-target');
+  const b = r.getBoundingClientRect();
+  if (b.top < 0 || b.top > window.innerHeight - 40) return `the marked row starts at ${Math.round(b.top)} px`;
+  const hit = document.elementFromPoint(b.left + 20, b.top + 12);
+  if (!hit || !r.contains(hit))
+    return `the marked row's first line is covered by ${hit ? hit.tagName.toLowerCase() + '.' + hit.className : 'nothing'}`;
+  return '';
+}"""
+
+
 SCORECARD_JS = r"""async () => {
   const out = [];
   const box = document.querySelector('.dt-container');
@@ -533,6 +546,21 @@ def main(build=Path("book/_build/html"), shots=Path("book/_build/screenshots")) 
                     soft.extend(f"{name} at {PHONE['width']} px: {msg}"
                                 for msg in check_enlarge(page, shots / f"phone-enlarged-{shot[6:]}.png"))
             page.close()
+        if "scorecard.html" in pages:  # a permalink on a phone, to a card far down the table
+            # (where a floating header would be drawn): the card it opens is not covered
+            page, errors = open_page(phone, f"{base}/scorecard.html#claim-flight.improvement")
+            try:
+                page.wait_for_function("document.querySelector('tr.flexwing-target')",
+                                       timeout=30000)
+                page.wait_for_timeout(500)
+                msg = page.evaluate(PERMALINK_JS)
+                if msg:
+                    soft.append(f"scorecard.html at {PHONE['width']} px: {msg}")
+                page.screenshot(path=str(shots / "phone-permalink.png"), full_page=False)
+            except Exception as exc:  # noqa: BLE001 - reported as a failure
+                soft.append(f"scorecard.html at {PHONE['width']} px: the permalink "
+                            f"#claim-flight.improvement marks no row: {exc}")
+            page.close()
         phone.close()
         page = browser.new_page()
         page.route("**/*", route)
@@ -551,8 +579,8 @@ def main(build=Path("book/_build/html"), shots=Path("book/_build/screenshots")) 
         print(f"blocked {len(blocked)} off-machine requests (network off): "
               f"{sorted(blocked)[:5]}")
     failures += check_notebooks(build.resolve().parent.parent.parent)
-    names = [s[2] for s in SHOTS] + [s[1] for s in PHONE_SHOTS] + ["phone-roots"] + \
-        ["phone-enlarged-" + s[1][6:] for s in PHONE_SHOTS]
+    names = [s[2] for s in SHOTS] + [s[1] for s in PHONE_SHOTS] + \
+        ["phone-roots", "phone-permalink"] + ["phone-enlarged-" + s[1][6:] for s in PHONE_SHOTS]
     print(f"screenshots in {shots}: "
           f"{', '.join(n + '.png' for n in names if (shots / (n + '.png')).exists())}")
     if soft is not failures:
