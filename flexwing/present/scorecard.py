@@ -274,8 +274,8 @@ def table_markdown(score: pd.DataFrame, roles=("claim",), see: bool = True,
             claim = f"{row['quote']}. *Checked*: {fw}."
         else:
             paper = f"{row['paper']}{unit}"
-            flex = f"{_num(shown_value(row))}{unit}" if row["flexwing"] is not None and not (
-                isinstance(row["flexwing"], float) and math.isnan(row["flexwing"])) else "—"
+            v = shown_value(row)  # None for a missing value
+            flex = "—" if v is None else f"{_num(v)}{unit}"
             claim = row["quote"] + _compared(row["unit"])
         origin = "" if row["origin"] == "paper" else f" (flexwing's {row['origin']})"
         if row["origin"] == "paper" and row.get("kind"):
@@ -599,9 +599,8 @@ def tool_frame(score: pd.DataFrame) -> pd.DataFrame:
             claim = f"{row['quote']}. Checked: {fw}."
         else:
             paper = f"{row['paper']}{unit}"
-            missing = row["flexwing"] is None or (isinstance(row["flexwing"], float)
-                                                  and math.isnan(row["flexwing"]))
-            flex = "—" if missing else f"{_num(shown_value(row))}{unit}"
+            v = shown_value(row)  # None for a missing value
+            flex = "—" if v is None else f"{_num(v)}{unit}"
             claim = row["quote"] + ("" if _simple_unit(row["unit"]) or row["unit"] in ("1", "")
                                     else f". Compared: {row['unit']}.")
         notes = [html.escape(row["where"])]

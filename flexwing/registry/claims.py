@@ -719,8 +719,13 @@ def _sig(x: float | None, digits: int = 3) -> str:
 def _choices_text(sens: dict | None, c: Claim) -> str:
     if not sens:
         return ""
-    return "; ".join(f"{k}: {scorecard_value(c, v)} ({'holds' if c.holds(v) else 'fails'})"
-                     for k, v in sens.items())  # rounded as the row's own value
+    return "; ".join(f"{k}: {_held(c, v)}" for k, v in sens.items())
+
+
+def _held(c: Claim, v) -> str:
+    """A value beside the row's own, rounded as the row's value is, and whether the claim
+    holds at it: "0.877 (fails)"."""
+    return f"{scorecard_value(c, v)} ({'holds' if c.holds(v) else 'fails'})"
 
 
 def evaluate(claims=None) -> pd.DataFrame:
@@ -904,7 +909,7 @@ def _tumbling_cell(c: Claim, tumb: dict | None) -> str:
         return "same"
     if tumb["value"] is None:
         return "none left"
-    return f"{scorecard_value(c, tumb['value'])} ({'holds' if c.holds(tumb['value']) else 'fails'})"
+    return _held(c, tumb["value"])
 
 
 def stated_interval(c: Claim) -> tuple[float, float]:
@@ -1252,8 +1257,7 @@ def scorecard_value(c: Claim, value) -> str:
         return ""
     if isinstance(value, formatting.Estimate):
         return value.text
-    q = _quantum(c)
-    return _sig(round(value / q) * q if q > 0 else value)
+    return _sig(_on_quantum(c, value))
 
 
 def scorecard_table(df: pd.DataFrame | None = None) -> pd.DataFrame:
