@@ -191,14 +191,21 @@ def relative_wind_chordwise_term(state: dict | None = None) -> float:
     return float(vx_b.subs(vals))
 
 
+@functools.cache
+def _printed_centrifugal(family: str):
+    """The simplified symbolic C of the printed centrifugal term of ``family``: simplified once
+    per family (sympy's simplify took 10 ms, about half of a band flight of the articulated
+    model, when it ran for every flight); the same expression, so the same C to the last bit."""
+    return sp.simplify(PRINTED[family]["M_centrif"] / (thd**2 * sp.sin(ga)))
+
+
 def printed_centrifugal_coefficient(wing) -> float:
     r"""C with the printed :math:`M_{\text{centrif}} = C \dot\theta^2 \sin(\gamma)`, for a spanwise
     design (kg m²)."""
 
-    expr = PRINTED[wing.family]["M_centrif"] / (thd**2 * sp.sin(ga))
     vals = {sigma: wing.sigma_f, W: wing.W, L: wing.L, L_f: wing.L_f, lam: wing.ratio,
             n: PAPER.materials.n}
-    return float(sp.simplify(expr).subs(vals))
+    return float(_printed_centrifugal(wing.family).subs(vals))
 
 
 def aero_moment_ratio(family: str) -> float:
