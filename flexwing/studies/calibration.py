@@ -301,8 +301,12 @@ def pmap(fn, items) -> list:
         return [fn(x) for x in items]
 
     _prepare()  # compiled models loaded here, so the forked workers start with them
+    # sixteen chunks a core: chunks of a few flights keep both cores busy to the end (at four
+    # a core, a core could idle through the other's last chunk of a hundred flights, and
+    # tasks of unequal cost, as draw_flights' searches and single flights, came in unequal
+    # chunks); the results are the same in any chunking
     with ProcessPoolExecutor(max_workers=n) as pool:
-        return list(pool.map(fn, items, chunksize=max(1, len(items) // (4 * n))))
+        return list(pool.map(fn, items, chunksize=max(1, len(items) // (16 * n))))
 
 
 # -------------------------------------------------------------------------- the likelihood
