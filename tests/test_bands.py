@@ -196,11 +196,66 @@ def test_draw_measures_are_the_rows_own_measures():
              "chord.sharp_drop": checks.chordwise_slope_ratio("thick_edges"),
              "chord.sharp_transient": checks.chordwise_slope_ratio("thick_edges", "transient"),
              "chord.gradual_middle": checks.chordwise_slope_ratio("thick_middle",
-                                                                  symmetric=True)}
+                                                                  symmetric=True),
+             "flight.ic_independent": checks.initial_condition_change(),
+             "flight.half_weight": checks.mass_factor_for_gain(),
+             "chord.optimal_design": checks.optimal_design_holds(),
+             "chord.optimal_tips": checks.best_has_flexible_tips(),
+             "chord.optimal_min_I": checks.best_inertia_over_minimum()}
+    release = pd.DataFrame([{"epsilon": e, **checks.terminal_with_release_angle(e)}
+                            for e in checks.INITIAL_CONDITION_VARIANTS])
+    tables = {"spanwise": span, "chordwise": chord, "release": release,
+              "mass": pd.DataFrame({"factor": [checks.mass_factor_for_gain()]}),
+              "map": studies.paper.design_map()}
     assert set(point) == set(checks.DRAW_MEASURES)
     for row, (kind, measure) in checks.DRAW_MEASURES.items():
-        v = measure(span if kind == "spanwise" else chord)
+        v = measure(tables[kind])
         assert v == pytest.approx(point[row], rel=1e-3, abs=1e-3), row
+    # a release table that lacks an angle (a fall that failed) gives no value, not a crash
+    assert math.isnan(checks._release_measure(release.iloc[:2]))
+
+
+def test_draw_flights_are_the_rows_own_flights():
+    """Each task of studies.draw_flights, given the paper's coefficients and the paper's H,
+    flies what the row's own computation flies: the same terminal state, mass factor and
+    map range, to the band flights' looser tolerance."""
+    from flexwing import studies
+    from flexwing.flight import release, sweeps
+    from flexwing.studies import draw_flights as dfl
+
+    theta, H = list(calibration.centre()), release.release_height()
+    t = dfl._release_one(0, theta, H, 10.0)
+    ref = checks.terminal_with_release_angle(10.0)
+    for k in ("beta", "V", "Omega"):
+        assert t[k] == pytest.approx(ref[k], rel=1e-5), k
+    m = dfl._mass_one(0, theta, H)
+    assert m["status"] == "ok" and 5 <= m["flights"] <= 15
+    assert m["factor"] == pytest.approx(checks.mass_factor_for_gain(), abs=2e-4)  # its xtol 1e-4
+    for lam, wr in ((1.0, 0.6142857142857143), (0.8714285714285716, 0.4857142857142858)):
+        r = dfl._map_one(0, theta, H, lam, wr)
+        ref = sweeps.map_row(lam, wr)
+        assert r["I_star"] == pytest.approx(ref["I_star"], rel=1e-12)
+        assert r["range"] == pytest.approx(ref["range"], rel=1e-5)
+    # the band map: values of the book's map, 1 (rigid tips) and the least moment of inertia
+    # of the built range among them; flown under every MAP_STRIDE-th draw
+    from flexwing.registry import criteria
+
+    grid = studies.paper.MAP_GRID
+    lams, wrs = dfl.MAP_BAND_LAMBDAS, dfl.MAP_BAND_WIDTHS
+    assert set(lams) | set(wrs) <= set(grid) and 1.0 in lams and 1.0 in wrs
+    assert min(wrs) == min(x for x in grid if criteria.built(x))
+    assert all(criteria.built(x) for x in lams + wrs)
+    fl = dfl.flights()
+    draws = sorted(bands._draws()["draw"])
+    assert sorted(fl["map"]["draw"].unique()) == draws[::dfl.MAP_STRIDE]
+    assert len(fl["map"]) == len(draws[::dfl.MAP_STRIDE]) * len(lams) * len(wrs)
+    assert sorted(fl["release"]["draw"].unique()) == draws[::dfl.RELEASE_STRIDE]
+    assert len(fl["release"]) == len(draws[::dfl.RELEASE_STRIDE]) * len(dfl.RELEASE_ANGLES)
+    assert len(fl["mass"]) == len(draws)
+    for kind, df in fl.items():
+        bad = df[df["status"] != "ok"]
+        assert (bad["weight"] == 0).all() and bad["status"].str.len().gt(10).all(), kind
+        assert (df.loc[df["status"] == "ok", "weight"] > 0).all(), kind
 
 
 def test_band_is_the_quantiles_of_the_draws():
@@ -211,6 +266,19 @@ def test_band_is_the_quantiles_of_the_draws():
     assert ok["value"].min() - 1e-3 <= lo <= hi <= ok["value"].max() + 1e-3
     with pytest.raises(ValueError, match="row_id"):
         checks.draw_measures("design.mass")
+
+
+def test_band_verdict_of_the_best_wings_tips():
+    """'< 1' for a ratio on a grid: the band meets it when some draw's best wing has one of the
+    band map's flexible ratios, not when every draw's best wing is rigid (the band [1, 1])."""
+    from flexwing.registry import claims
+    from flexwing.studies import draw_flights
+
+    c = claims.get("chord.optimal_tips")
+    lo, hi = claims.stated_interval(c)
+    assert lo == -math.inf and hi == max(draw_flights.MAP_BAND_LAMBDAS[:-1]) < 1
+    assert claims.verdict_95(c, (1.0, 1.0)) == "inconsistent at 95 %"
+    assert claims.verdict_95(c, (hi, 1.0)) == "consistent at 95 %"
 
 
 def test_band_verdict_of_a_bound_is_its_side():

@@ -243,7 +243,7 @@ def mass_factor_for_gain(gain: float | None = None) -> float:
     ``gain`` (default: the paper's 15 %, "x ~ 1.15 m is about 15% larger"), from the same H."""
 
     if gain is None:
-        gain = quoted.value("flight.tips075.range") / quoted.value("flight.control.range") - 1
+        gain = studies.draw_flights.quoted_gain()
     base = studies.paper.control_flight().range
     H = release.release_height()
 
@@ -251,7 +251,8 @@ def mass_factor_for_gain(gain: float | None = None) -> float:
         paper = replace(PAPER, planform=replace(PAPER.planform, m=PAPER.planform.m * f))
         return simulate.fly(designs.control(paper), H=H, paper=paper).range / base - 1 - gain
 
-    return float(brentq(excess, 0.5, 1.0, xtol=1e-4))  # lighter still, the wing flutters
+    # lighter still, the wing flutters (the band flights' bracket too)
+    return float(brentq(excess, *studies.draw_flights.MASS_BRACKET, xtol=1e-4))
 
 
 @functools.cache
@@ -264,17 +265,25 @@ def terminal_with_release_angle(epsilon_deg: float) -> dict:
     return metrics.terminal(f.df, wing.W, wing.V_g)
 
 
-INITIAL_CONDITION_VARIANTS = (0.7, 3.0, 10.0)  # deg: the paper's epsilon, and two others
+#: deg: the paper's epsilon, and two others (the band flights' too)
+INITIAL_CONDITION_VARIANTS = studies.draw_flights.RELEASE_ANGLES
 
 
 def initial_condition_change() -> float:
     """Largest relative change of the terminal beta, V, Omega over the release angles
     ``INITIAL_CONDITION_VARIANTS`` (the paper: "independent of variations in initial
     conditions")."""
-    base = terminal_with_release_angle(INITIAL_CONDITION_VARIANTS[0])
+    return release_change({eps: terminal_with_release_angle(eps)
+                           for eps in INITIAL_CONDITION_VARIANTS})
+
+
+def release_change(terminal: dict) -> float:
+    """Largest relative change of the terminal beta, V, Omega of {epsilon: terminal state}
+    from that of the first release angle (``initial_condition_change``'s measure, and that of
+    each posterior draw)."""
+    base, *others = (terminal[eps] for eps in INITIAL_CONDITION_VARIANTS)
     worst = 0.0
-    for eps in INITIAL_CONDITION_VARIANTS[1:]:
-        t = terminal_with_release_angle(eps)
+    for t in others:
         worst = max(worst, *(abs(t[k] / base[k] - 1) for k in ("beta", "V", "Omega")))
     return worst
 
@@ -420,31 +429,40 @@ def chordwise_transient_vs_control(family: str, which: str, table: dict | None =
     return float(v.max() if which == "max" else v.min())
 
 
-def _map_best() -> dict:
+def _map_best(df: pd.DataFrame | None = None) -> dict:
     """The design map's best wing and its smallest moment of inertia, over the designs of the
-    built range (criteria.built on both L_r/L and W_r/W)."""
-    df = studies.paper.design_map()
+    built range (criteria.built on both L_r/L and W_r/W). ``df``: another map's rows (a
+    posterior draw's, ``studies.draw_flights``); default the book's map."""
+    df = studies.paper.design_map() if df is None else df
     df = df[(df["status"] == "ok") & criteria.built(df["L_r/L"]) & criteria.built(df["W_r/W"])]
     best = df.loc[df["range"].idxmax()]
     return {"L_r/L": float(best["L_r/L"]), "I_star": float(best["I_star"]),
             "I_star_min": float(df["I_star"].min())}
 
 
-def best_has_flexible_tips() -> float:
-    """L_r/L of the map's best wing (flexible tips: below 1)."""
-    return _map_best()["L_r/L"]
+def best_has_flexible_tips(df: pd.DataFrame | None = None) -> float:
+    """L_r/L of the map's best wing (flexible tips: below 1); ``df`` as in :func:`_map_best`."""
+    return _map_best(df)["L_r/L"]
 
 
-def best_inertia_over_minimum() -> float:
-    """I* of the map's best wing over the map's smallest I* (minimal: 1)."""
-    b = _map_best()
+def stiffest_band_tips() -> float:
+    """The largest L_r/L below 1 of the band's design map (``studies.draw_flights``): "flexible
+    tips" on that grid, the allowed values of ``chord.optimal_tips``'s band (a best wing of
+    L_r/L = 1 on every draw gives the band [1, 1], which "< 1" does not meet)."""
+    return max(x for x in studies.draw_flights.MAP_BAND_LAMBDAS if x < 1)
+
+
+def best_inertia_over_minimum(df: pd.DataFrame | None = None) -> float:
+    """I* of the map's best wing over the map's smallest I* (minimal: 1); ``df`` as in
+    :func:`_map_best`."""
+    b = _map_best(df)
     return b["I_star"] / b["I_star_min"]
 
 
-def optimal_design_holds() -> float:
+def optimal_design_holds(df: pd.DataFrame | None = None) -> float:
     """1 when the map's best wing has flexible tips AND the minimal moment of inertia, else 0
-    (the Conclusion's sentence, both parts)."""
-    b = _map_best()
+    (the Conclusion's sentence, both parts); ``df`` as in :func:`_map_best`."""
+    b = _map_best(df)
     tips = b["L_r/L"] < 1
     minimal = math.isclose(b["I_star"], b["I_star_min"], rel_tol=1e-9)
     return float(tips and minimal)
@@ -1069,8 +1087,21 @@ def _chord_slope(family: str, column: str = "range", symmetric: bool = False):
     return f
 
 
+def _release_measure(t) -> float:
+    """``release_change`` of one draw's release flights (NaN when one of them gave none)."""
+    got = {float(r["epsilon"]): r for _, r in t.iterrows()}
+    if not all(e in got for e in INITIAL_CONDITION_VARIANTS):
+        return math.nan
+    return release_change({e: got[e] for e in INITIAL_CONDITION_VARIANTS})
+
+
+def _mass_measure(t) -> float:
+    return float(t["factor"].iloc[0])
+
+
 #: {row id: (kind of band sweep, the row's measure of one draw's table)}: every measurement row
-#: that rests on a trend or comparison over the band grid.
+#: that rests on a trend or comparison over the band grid, and (kinds of
+#: ``studies.draw_flights.KINDS``) the rows whose own flights the band grids do not hold.
 DRAW_MEASURES = {
     "flight.improvement": ("spanwise", _gain),
     "flight.window": ("spanwise", _window),
@@ -1089,16 +1120,23 @@ DRAW_MEASURES = {
     "chord.sharp_drop": ("chordwise", _chord_slope("thick_edges")),
     "chord.sharp_transient": ("chordwise", _chord_slope("thick_edges", "transient")),
     "chord.gradual_middle": ("chordwise", _chord_slope("thick_middle", symmetric=True)),
+    "flight.ic_independent": ("release", _release_measure),
+    "flight.half_weight": ("mass", _mass_measure),
+    "chord.optimal_design": ("map", optimal_design_holds),
+    "chord.optimal_tips": ("map", best_has_flexible_tips),
+    "chord.optimal_min_I": ("map", best_inertia_over_minimum),
 }
 
 
 @functools.cache
 def _draw_tables(kind: str) -> tuple:
     """((draw, weight, table), ...) of the band flights of ``kind``, one table per flown draw;
-    spanwise, with the draw's L_r/L = 0.75 tip wing of ``calibration.predictive`` added."""
-    from flexwing.studies import bands, calibration
+    spanwise, with the draw's L_r/L = 0.75 tip wing of ``calibration.predictive`` added; a kind
+    of ``studies.draw_flights.KINDS``: that table of ``studies.draw_flights.flights``."""
+    from flexwing.studies import bands, calibration, draw_flights
 
-    fl = bands.flights(kind)
+    fl = (draw_flights.flights()[kind] if kind in draw_flights.KINDS
+          else bands.flights(kind))
     if kind == "spanwise":
         pred = calibration.predictive()
         extra = pd.DataFrame({
@@ -1110,10 +1148,11 @@ def _draw_tables(kind: str) -> tuple:
         on_grid = np.isclose(fl["ratio"], float(designs.OPTIMAL_TIPS)).any()
         fl = fl if on_grid else pd.concat([fl, extra], ignore_index=True)
     out = []
+    order = [k for k in ("family", "ratio", "epsilon", "L_r/L", "W_r/W") if k in fl]
     for d, t in fl.groupby("draw", sort=True):
         w = float(t["weight"].max())
         # every measure reads flown designs only, in order of the ratio
-        t = t[t["status"] == "ok"].sort_values(["family", "ratio"], kind="stable")
+        t = t[t["status"] == "ok"].sort_values(order, kind="stable")
         out.append((int(d), w, t.reset_index(drop=True)))
     return tuple(out)
 

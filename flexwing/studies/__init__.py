@@ -2,7 +2,8 @@
 (``paper``), the wind tunnel and its flutter extension (``tunnel``), the coupled wing
 (``coupled``), added mass with the APW plate (``added_mass``), the central claim put to a
 physical test (``central_claim``), the calibration of the model against the measurements
-(``calibration``), the bands it puts on the trend figures (``bands``) and the
+(``calibration``), the bands it puts on the trend figures (``bands``), the measurement rows'
+own flights under its draws that the band grids do not hold (``draw_flights``) and the
 detectors that read a chordwise flight (``detectors``).
 
 Reached through the package, ``from flexwing import studies`` then ``studies.paper.X``, so that a
@@ -17,6 +18,7 @@ from flexwing.studies import (  # noqa: F401
     central_claim,
     coupled,
     detectors,
+    draw_flights,
     paper,
     tunnel,
 )
