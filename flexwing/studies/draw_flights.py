@@ -62,8 +62,9 @@ MASS_BRACKET = (0.5, 1.0)  # the mass factor's bracket (lighter still, the wing 
 #: flights a search).
 MASS_XTOL = 1e-6
 #: The band's design map (see the module docstring): of MAP_GRID's built values (>= 0.25),
-#: every other one counted down from 1 on both axes, and on the W_r/W axis also the smallest
-#: (the least moment of inertia, which the rows compare with: I depends on W_r/W only).
+#: every other one counted down from 1 on both axes, and on the :math:`W_r/W` axis also the
+#: smallest (the least moment of inertia, which the rows compare with: I depends on
+#: :math:`W_r/W` only).
 MAP_BAND_LAMBDAS = MAP_GRID[4::2]
 MAP_BAND_WIDTHS = (MAP_GRID[3],) + MAP_GRID[4::2]
 MAP_STRIDE = 4  # every MAP_STRIDE-th flown draw flies the band map
@@ -138,8 +139,9 @@ def _run(task) -> dict:
 
 
 def tasks() -> list:
-    """(kind, draw, theta, H, ...) of every flight task, the longest (the mass searches, about
-    ten flights each) first, so that the last tasks on the cores are short ones."""
+    r"""(kind, draw, :math:`\theta`, H, ...) of every flight task, the longest (the mass
+    searches, about ten flights each) first, so that the last tasks on the cores are short
+    ones."""
     draws = bands._draws()
     th = [(int(d["draw"]), [float(d[n]) for n in calibration.PARAMETERS], float(d["H"]))
           for _, d in draws.iterrows()]
