@@ -11,7 +11,7 @@ tests/test_book_tools.py checks that the table of contents has each of them).
 Usage: python tools/api_modules.py [BOOK_FOLDER]
 """
 
-import importlib
+import ast
 import pkgutil
 import sys
 from pathlib import Path
@@ -51,7 +51,8 @@ def pages() -> list[str]:
 
 def _summary(layer: str) -> str:
     """What the layer holds, from its package docstring (the words before the first colon)."""
-    doc = " ".join((importlib.import_module(f"flexwing.{layer}").__doc__ or layer).split())
+    init = ROOT / "flexwing" / layer / "__init__.py"  # read, not imported (3 s of imports)
+    doc = " ".join((ast.get_docstring(ast.parse(init.read_text("utf8"))) or layer).split())
     return doc.split(": ", 1)[0].rstrip(".")
 
 
