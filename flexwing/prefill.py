@@ -17,7 +17,9 @@ study that runs for many seconds on one core, started first, beside the compilat
 The order: the models compile in this process while the long one-core studies (among them the
 sympy hinge derivations that several chapters read) run beside it; then the sweeps; then the
 other studies; last the claims registry is evaluated (it reads the studies), so that the seven
-chapters that show verdicts and the tests read one table instead of each evaluating 250 rows.
+chapters that show verdicts and the tests read one table instead of each evaluating 250 rows,
+and beside it two summaries several chapters read (the coupled claims under the load cases,
+where a base hinge folds), computed once instead of once per chapter.
 """
 
 from __future__ import annotations
@@ -70,6 +72,14 @@ def declared():
     return out
 
 
+def _fold_summary():
+    """The buckling finding's summary (front page, scaling chapter); the presentation layer is
+    imported here, in the worker, not in the process that compiles the models."""
+    from flexwing.present import book
+
+    return book.fold_summary()
+
+
 def _registry():
     t0, c0 = time.perf_counter(), time.process_time()
     claims.evaluate()
@@ -113,6 +123,9 @@ def main(argv=None) -> int:
         #    the cache's lock, not computed twice)
         rest = long + [pool.submit(_run, t) for t in tasks if not _kind(t)]
         rest.append(pool.submit(_registry))
+        rest += [pool.submit(_run, ("coupled claims under the load cases",
+                                    claims.load_sensitivity, ())),
+                 pool.submit(_run, ("where a base hinge folds", _fold_summary, ()))]
         for fut in as_completed(rest):
             print("prefill: {}: {:.2f} s ({:.2f} s CPU)".format(*fut.result()), flush=True)
 

@@ -18,6 +18,7 @@ import pandas as pd
 from IPython.display import Markdown, Math, display
 
 from flexwing.base import formatting, notation
+from flexwing.base.cache import persistent
 from flexwing.flight import simulate
 from flexwing.paper import designs
 from flexwing.present import figures, findings, scorecard, tables
@@ -211,6 +212,7 @@ def chapter_claims(chapter: str, score=None):
     return mine[mine["role"] == "claim"], used
 
 
+@persistent  # the front page and the scaling chapter read it; 105 sympy evaluations (3 s)
 def fold_summary() -> dict:
     """Where a flexible base's hinge folds, for the buckling finding
     (:func:`flexwing.present.findings.fold_clause`): the largest L_r/L of the grid that folds

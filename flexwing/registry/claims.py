@@ -1128,6 +1128,7 @@ def detector_sensitivity() -> pd.DataFrame:
     return table
 
 
+@persistent  # four chapters read it; judging its 108 cells takes about 2 s
 def load_sensitivity() -> pd.DataFrame:
     """How the coupled model's answers to the paper's spanwise sentences (every claim row
     ``coupled.*``) move with its two open choices, where the whole-wing rotational lift acts

@@ -205,7 +205,11 @@ def out_of_sample(model: str = "refit") -> pd.DataFrame:
     max(:math:`\tau_0`, k I*) to its chordwise transients (:math:`\tau_0`, slope k), the control's
     range from the draw's H (and H) and its transient, the number of band-grid designs that tumble
     (of ``N_BAND_DESIGNS``), and the draw's weight."""
-    validate.choice("model", model, ("refit", "rigid"))
+    return _out_of_sample(validate.choice("model", model, ("refit", "rigid"))).copy()
+
+
+@functools.cache  # read by every quantile of the chapter and the registry: fitted once
+def _out_of_sample(model: str) -> pd.DataFrame:
     fl = refit_flights() if model == "refit" else bands.flights("chordwise")
     out = _fits_per_draw(fl)
     d = bands._draws(REFIT if model == "refit" else None).set_index("draw")["H"]
