@@ -441,7 +441,7 @@ def _map_best(df: pd.DataFrame | None = None) -> dict:
 
 
 def best_has_flexible_tips(df: pd.DataFrame | None = None) -> float:
-    """L_r/L of the map's best wing (flexible tips: below 1); ``df`` as in :func:`_map_best`."""
+    """L_r/L of the map's best wing (flexible tips: below 1); ``df`` as in ``_map_best``."""
     return _map_best(df)["L_r/L"]
 
 
@@ -454,14 +454,14 @@ def stiffest_band_tips() -> float:
 
 def best_inertia_over_minimum(df: pd.DataFrame | None = None) -> float:
     """I* of the map's best wing over the map's smallest I* (minimal: 1); ``df`` as in
-    :func:`_map_best`."""
+    ``_map_best``."""
     b = _map_best(df)
     return b["I_star"] / b["I_star_min"]
 
 
 def optimal_design_holds(df: pd.DataFrame | None = None) -> float:
     """1 when the map's best wing has flexible tips AND the minimal moment of inertia, else 0
-    (the Conclusion's sentence, both parts); ``df`` as in :func:`_map_best`."""
+    (the Conclusion's sentence, both parts); ``df`` as in ``_map_best``."""
     b = _map_best(df)
     tips = b["L_r/L"] < 1
     minimal = math.isclose(b["I_star"], b["I_star_min"], rel_tol=1e-9)
