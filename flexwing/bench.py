@@ -152,13 +152,15 @@ def _fmt(s):
 
 
 def calibration_rows() -> list:
-    """The calibration (studies.calibration) from an empty study cache: its forward flight,
-    the whole calibration and its flown posterior draws, with flights per second, the chain's
-    length and its effective samples."""
+    """The calibration (studies.calibration), its bands and the added-mass refit from an empty
+    study cache, as ``make prefill`` computes them: the forward flight, the two calibrations
+    side by side, the flown posterior draws, the band sweeps, the rows' own flights under the
+    draws (studies.draw_flights) and the refit's test flights, with flights per second, the
+    chains' length and their effective samples."""
     import numpy as np
 
     from flexwing.registry import checks
-    from flexwing.studies import added_mass, bands
+    from flexwing.studies import added_mass, bands, draw_flights
     from flexwing.studies import calibration as cal
 
     u0 = np.zeros(len(cal.PARAMETERS))
@@ -166,38 +168,41 @@ def calibration_rows() -> list:
     rows = [entry(f"calibration forward flight (rigid, {cal.FALL:g} m fall)", t, None,
                   note=f"{1 / t[0]:.0f} flights per second on one core")]
     print(f"calibration forward flight: {_fmt(t[0])}", flush=True)
+    studies_ = (cal.calibrate, cal.predictive, cal.variants, bands.flights, draw_flights.flights)
     old = os.environ.get("FLEXWING_CACHE")
     with tempfile.TemporaryDirectory() as tmp:
         os.environ["FLEXWING_CACHE"] = tmp
         try:
-            for fn in (cal.calibrate, cal.predictive, cal.variants, bands.flights):
+            for fn in studies_:
                 fn.cache_clear()
-            tc = once(cal.calibrate)
-            res = cal.calibrate()
+            tc = once(added_mass.calibrations_side_by_side)
+            res, refit = cal.calibrate(), added_mass.refit()
             tp = once(cal.predictive)
             tv = once(cal.variants)
             tb = {k: once(lambda k=k: bands.flights(k)) for k in ("spanwise", "chordwise")}
             nb = {k: len(bands.flights(k)) for k in tb}
-            checks._draw_tables.cache_clear()
-            tt = once(lambda: [checks.band_95(r) for r in checks.DRAW_MEASURES])
-            tr = once(added_mass.refit)
-            refit = added_mass.refit()
+            td = once(draw_flights.flights)
+            dfl = draw_flights.flights()
             tf = once(added_mass.refit_flights)
             n_rf = len(added_mass.refit_flights())
+            checks._draw_tables.cache_clear()
+            tt = once(lambda: [checks.band_95(r) for r in checks.DRAW_MEASURES])
         finally:
             if old is None:
                 os.environ.pop("FLEXWING_CACHE", None)
             else:
                 os.environ["FLEXWING_CACHE"] = old
-            for fn in (cal.calibrate, cal.predictive, cal.variants, bands.flights):
+            for fn in studies_:
                 fn.cache_clear()
-    n_fl = len(res["design"]) + cal.N_DRAWS
-    s = res["summary"]
-    rows.append(entry("calibration: design flights, chains, flown draws, all cores", tc, None,
-                      note=f"{n_fl} flights ({n_fl / tc[0]:.0f} per second); chain "
-                           f"{cal.N_WALKERS} walkers x {cal.N_STEPS} steps, tau "
-                           f"{np.max(s['tau']):.0f} steps, effective samples "
-                           f">= {np.min(s['ess']):.0f}"))
+
+    def chain(r):
+        s = r["summary"]
+        return (f"{len(r['design']) + cal.N_DRAWS} flights, chain {cal.N_WALKERS} walkers x "
+                f"{cal.N_STEPS} steps, tau {np.max(s['tau']):.0f} steps, effective samples "
+                f">= {np.min(s['ess']):.0f}")
+
+    rows.append(entry("calibration and added-mass refit, side by side, all cores", tc, None,
+                      note=f"calibration: {chain(res)}; refit: {chain(refit)}"))
     rows.append(entry("calibration: predictive bands (rigid + tip wing per draw), all cores",
                       tp, None, note=f"{2 * cal.N_DRAWS} flights "
                                      f"({2 * cal.N_DRAWS / tp[0]:.1f} per second)"))
@@ -211,29 +216,30 @@ def calibration_rows() -> list:
                 f"{n_flown / max(t_k[1], 1e-9):.0f} per CPU second)")
         rows.append(entry(f"calibration: {k} band sweeps (Fig. {fig}), all cores", t_k, None,
                           note=note))
-    rows.append(entry("calibration: trend rows' bands from the band flights (no flight)", tt,
-                      None, note=f"{len(checks.DRAW_MEASURES)} measurement rows, "
-                                 f"{cal.N_DRAWS} draws each"))
-    total = tc[0] + tp[0] + tv[0] + sum(t[0] for t in tb.values()) + tt[0]
-    rows.append(entry("calibration and bands together (cold book's added time)",
-                      (total, tc[1] + tp[1] + tv[1] + sum(t[1] for t in tb.values()) + tt[1]),
-                      None, note="budget of #24: <= 30 s on 2 cores"))
-    n_r = len(refit["design"]) + cal.N_DRAWS
-    rs = refit["summary"]
-    rows.append(entry("added-mass refit: design flights, chains, flown draws, all cores", tr,
-                      None, note=f"{n_r} flights ({n_r / tr[0]:.0f} per second); chain "
-                                 f"{cal.N_WALKERS} walkers x {cal.N_STEPS} steps, tau "
-                                 f"{np.max(rs['tau']):.0f} steps, effective samples "
-                                 f">= {np.min(rs['ess']):.0f}"))
+    n_d = {"release": len(dfl["release"]), "mass": int(dfl["mass"]["flights"].sum()),
+           "map": len(dfl["map"])}
+    n_draws_map = dfl["map"]["draw"].nunique()
+    rows.append(entry("calibration: rows' own flights (release, mass, design map), all cores",
+                      td, None,
+                      note=f"{sum(n_d.values())} flights ({sum(n_d.values()) / td[0]:.0f} per "
+                           f"second, {sum(n_d.values()) / max(td[1], 1e-9):.0f} per CPU "
+                           f"second): {n_d['release']} release falls, {n_d['mass']} in "
+                           f"{len(dfl['mass'])} mass searches, {n_d['map']} map designs "
+                           f"({n_draws_map} draws)"))
     n_flown = n_rf - n_rf // (len(added_mass.designs.CHORDWISE) * len(bands.CHORD_GRID))
     rows.append(entry("added-mass refit: out-of-sample chordwise flights, all cores", tf, None,
                       note=f"{n_flown} flights ({n_flown / max(tf[1], 1e-9):.0f} per CPU "
                            "second)"))
-    rows.append(entry("added-mass refit and its test together (cold book's added time)",
-                      (tr[0] + tf[0], tr[1] + tf[1]), None,
-                      note="budget of #24 item 3: <= 30 s of CPU"))
+    rows.append(entry("calibration: measurement rows' bands from the draws' flights (no "
+                      "flight)", tt, None,
+                      note=f"{len(checks.DRAW_MEASURES)} measurement rows"))
+    parts = (tc, tp, tv, *tb.values(), td, tf, tt)
+    rows.append(entry("calibration, bands and refit together (cold book's added time)",
+                      (sum(p[0] for p in parts), sum(p[1] for p in parts)), None,
+                      note="budget of #24: <= 30 s on 2 cores"))
     for r in rows[1:]:
-        print(f"{r['name']}: {_fmt(r['seconds'])}; {r['note']}", flush=True)
+        print(f"{r['name']}: {_fmt(r['seconds'])} ({_fmt(r['cpu_seconds'])} CPU); {r['note']}",
+              flush=True)
     return rows
 
 
