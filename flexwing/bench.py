@@ -170,7 +170,8 @@ def calibration_rows() -> list:
     with tempfile.TemporaryDirectory() as tmp:
         os.environ["FLEXWING_CACHE"] = tmp
         try:
-            for fn in (cal.calibrate, cal.predictive, cal.variants, bands.flights):
+            for fn in (cal.calibrate, cal.predictive, cal.variants, bands.flights,
+                       bands.table1_flights):
                 fn.cache_clear()
             tc = once(cal.calibrate)
             res = cal.calibrate()
@@ -178,6 +179,8 @@ def calibration_rows() -> list:
             tv = once(cal.variants)
             tb = {k: once(lambda k=k: bands.flights(k)) for k in ("spanwise", "chordwise")}
             nb = {k: len(bands.flights(k)) for k in tb}
+            t1 = once(bands.table1_flights)
+            n1 = len(bands.table1_flights())
             checks._draw_tables.cache_clear()
             tt = once(lambda: [checks.band_95(r) for r in checks.DRAW_MEASURES])
             tr = once(added_mass.refit)
@@ -189,7 +192,8 @@ def calibration_rows() -> list:
                 os.environ.pop("FLEXWING_CACHE", None)
             else:
                 os.environ["FLEXWING_CACHE"] = old
-            for fn in (cal.calibrate, cal.predictive, cal.variants, bands.flights):
+            for fn in (cal.calibrate, cal.predictive, cal.variants, bands.flights,
+                       bands.table1_flights):
                 fn.cache_clear()
     n_fl = len(res["design"]) + cal.N_DRAWS
     s = res["summary"]
@@ -211,12 +215,16 @@ def calibration_rows() -> list:
                 f"{n_flown / max(t_k[1], 1e-9):.0f} per CPU second)")
         rows.append(entry(f"calibration: {k} band sweeps (Fig. {fig}), all cores", t_k, None,
                           note=note))
+    rows.append(entry("calibration: Table 1 spanwise long falls (every "
+                      f"{bands.TABLE1_STRIDE}-th draw), all cores", t1, None,
+                      note=f"{n1} flights ({n1 / max(t1[1], 1e-9):.1f} per CPU second)"))
     rows.append(entry("calibration: trend rows' bands from the band flights (no flight)", tt,
                       None, note=f"{len(checks.DRAW_MEASURES)} measurement rows, "
                                  f"{cal.N_DRAWS} draws each"))
-    total = tc[0] + tp[0] + tv[0] + sum(t[0] for t in tb.values()) + tt[0]
+    total = tc[0] + tp[0] + tv[0] + sum(t[0] for t in tb.values()) + t1[0] + tt[0]
     rows.append(entry("calibration and bands together (cold book's added time)",
-                      (total, tc[1] + tp[1] + tv[1] + sum(t[1] for t in tb.values()) + tt[1]),
+                      (total, tc[1] + tp[1] + tv[1] + sum(t[1] for t in tb.values()) + t1[1]
+                       + tt[1]),
                       None, note="budget of #24: <= 30 s on 2 cores"))
     n_r = len(refit["design"]) + cal.N_DRAWS
     rs = refit["summary"]

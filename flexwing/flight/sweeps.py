@@ -77,14 +77,21 @@ def flight_row(family: str, ratio: float, kwargs: dict | None = None) -> dict:
     row.update(status="ok", range=f.range, duration=f.duration, **_terminal_columns(wing, kwargs),
                **avg, Omega_peak=float(np.abs(df["thetadot"]).max()),
                half_turns=float(metrics.half_turns_turned(df)))
-    if "gamma" in df:
-        late = df["t"] >= df["t"].iloc[-1] / 2
-        hd = metrics.horizontal_deflection(df, t_from=float(df["t"].iloc[-1]) / 2)
-        row.update(deflection=float(hd["lab_deflection"].mean()) if len(hd) else math.nan,
-                   deflection_amplitude=float(np.degrees(np.abs(df["gamma"][late]).max())))
-    else:
-        row.update(deflection=0.0, deflection_amplitude=0.0)
+    row.update(hinge_columns(df))
     return row
+
+
+def hinge_columns(df: pd.DataFrame) -> dict:
+    r"""The hinge's two summaries over the second half of a flight (from H): ``deflection``, the
+    mean lab deflection (deg) at the instants the wing is horizontal
+    (:func:`flexwing.flight.metrics.horizontal_deflection`), and ``deflection_amplitude``, the
+    largest :math:`|\gamma|` (deg); both 0 for a wing without a hinge."""
+    if "gamma" not in df:
+        return {"deflection": 0.0, "deflection_amplitude": 0.0}
+    late = df["t"] >= df["t"].iloc[-1] / 2
+    hd = metrics.horizontal_deflection(df, t_from=float(df["t"].iloc[-1]) / 2)
+    return {"deflection": float(hd["lab_deflection"].mean()) if len(hd) else math.nan,
+            "deflection_amplitude": float(np.degrees(np.abs(df["gamma"][late]).max()))}
 
 
 def chordwise_row(family: str, ratio: float, kwargs: dict | None = None) -> dict:

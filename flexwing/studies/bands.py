@@ -98,6 +98,7 @@ def _span_one(task) -> dict:
         row["status"] = f"{type(exc).__name__}: {exc}"
         return row
     row["range"] = f.range
+    row["half_turns"] = float(metrics.half_turns_turned(f.df))  # the validity rule's count
     n_avail = math.floor(metrics.half_turns_turned(f.df))
     if n_avail >= 1:
         row["beta_flight"] = float(metrics.window(f.df, min(sweeps.N_LAST, n_avail))["beta"])
@@ -112,14 +113,16 @@ def _chord_one(task) -> dict:
     paper = calibration.paper_for(theta, model or calibration.RIGID)
     wing = designs.Wing(family, ratio, paper)
     row = {"draw": i, "family": family, "ratio": ratio, "I_star": wing.I_star, "status": "ok",
-           "range": math.nan, "beta": math.nan, "transient": math.nan}
+           "range": math.nan, "half_turns": math.nan, "beta": math.nan, "V": math.nan,
+           "Omega": math.nan, "transient": math.nan}
     kw = {} if model is None else {"model": model.flight_model}
     try:
         g = simulate.fly(wing, H=sweeps.LONG_FALL, paper=paper, rtol=calibration.RTOL, **kw)
         x = calibration.range_at(g.df, H)
         row["range"] = x if model is None else abs(x)
+        row["half_turns"] = float(metrics.half_turns_turned(calibration.from_H(g.df, H)))
         term = metrics.terminal(g.df, g.wing.W, g.wing.V_g)
-        row.update(beta=float(term["beta"]),
+        row.update(beta=float(term["beta"]), V=float(term["V"]), Omega=float(term["Omega"]),
                    transient=float(metrics.transient_duration(g.df, term["beta"])))
     except (errors.FlightError, ValueError, IndexError) as exc:
         row["status"] = f"{type(exc).__name__}: {exc}"
@@ -161,6 +164,70 @@ def flights(kind: str, model: calibration.Model | None = None, stride: int = 1) 
              for fam in families[1:]]
     df = pd.DataFrame(rows).sort_values(["draw", "family", "ratio"], kind="stable",
                                         ignore_index=True)
+    w = dict(zip(draws["draw"], draws["weight"], strict=True))
+    df["weight"] = np.where(df["status"] == "ok", df["draw"].map(w), 0.0)
+    return df
+
+
+#: flexwing's Table 1 spanwise designs that the registry's Table 1 rows read (below 1, inside
+#: the built range: ``flexwing.registry.checks.SPANWISE_TABLE1``; a test keeps the two equal).
+TABLE1_SPANWISE = (0.25, 0.5, 0.75)
+#: Every ``TABLE1_STRIDE``-th of the flown draws flies them (the named choice that keeps the
+#: long falls inside the time budget; the bands' digits come from their own bootstrap error).
+TABLE1_STRIDE = 2
+
+
+def _table1_one(task) -> dict:
+    r"""One spanwise Table 1 design under one draw, as :func:`flexwing.flight.sweeps.flight_row`
+    summarises it, from one long fall (``sweeps.LONG_FALL``) whose prefix to z = -H is the
+    flight from H (:func:`flexwing.studies.calibration.from_H`): status and half-turns of the
+    flight from H, its range and hinge summaries
+    (:func:`flexwing.flight.sweeps.hinge_columns`), and the terminal :math:`\beta`, V,
+    :math:`\Omega` of the long fall. When the long fall fails (a hinge that
+    folds below H), the flight from H is flown alone and the terminal columns are NaN with the
+    reason in ``terminal_status``, as in the sweep row."""
+    i, theta, H, family, ratio, _ = task
+    paper = calibration.paper_for(theta)
+    wing = designs.Wing(family, ratio, paper)
+    row = {"draw": i, "family": family, "ratio": ratio, "status": "ok", "range": math.nan,
+           "half_turns": math.nan, "deflection": math.nan, "deflection_amplitude": math.nan,
+           "beta": math.nan, "V": math.nan, "Omega": math.nan, "terminal_status": "ok"}
+    try:
+        g = simulate.fly(wing, H=sweeps.LONG_FALL, paper=paper, rtol=calibration.RTOL)
+        df = calibration.from_H(g.df, H)
+        try:
+            term = metrics.terminal(g.df, wing.W, wing.V_g)
+            row.update(beta=float(term["beta"]), V=float(term["V"]),
+                       Omega=float(term["Omega"]))
+        except ValueError as exc:
+            row["terminal_status"] = f"no terminal regime: {exc}"
+    except errors.FlightError as exc:
+        row["terminal_status"] = f"the long fall failed: {exc}"
+        try:
+            df = simulate.fly(wing, H=H, paper=paper, rtol=calibration.RTOL).df
+        except (errors.FlightError, ValueError) as exc2:
+            row["status"] = f"{type(exc2).__name__}: {exc2}"
+            return row
+    except ValueError as exc:
+        row["status"] = f"{type(exc).__name__}: {exc}"
+        return row
+    row.update(range=float(df["x"].iloc[-1]), half_turns=float(metrics.half_turns_turned(df)),
+               **sweeps.hinge_columns(df))
+    return row
+
+
+@persistent
+def table1_flights(stride: int = TABLE1_STRIDE) -> pd.DataFrame:
+    """flexwing's Table 1 spanwise designs (``TABLE1_SPANWISE``, both families) under every
+    ``stride``-th posterior draw that can fly (:func:`_table1_one`, one row each, with the
+    draw's weight; a failed flight from H has weight 0 and its reason in ``status``). The
+    chordwise Table 1 designs are on the chordwise band grid (:func:`flights`)."""
+    stride = int(validate.real("stride", stride, 1, 8, why="every stride-th draw is flown"))
+    draws = _draws().iloc[::stride]
+    names = calibration.RIGID.parameters
+    tasks = [(int(d["draw"]), [float(d[n]) for n in names], float(d["H"]), fam, float(r), None)
+             for _, d in draws.iterrows() for fam in designs.SPANWISE for r in TABLE1_SPANWISE]
+    df = pd.DataFrame(calibration.pmap(_table1_one, tasks))
     w = dict(zip(draws["draw"], draws["weight"], strict=True))
     df["weight"] = np.where(df["status"] == "ok", df["draw"].map(w), 0.0)
     return df
@@ -230,4 +297,5 @@ def line_inside(kind: str, column: str) -> dict:
 
 
 PREFILL = [("calibration bands spanwise", flights, ("spanwise",), True),
-           ("calibration bands chordwise", flights, ("chordwise",), True)]
+           ("calibration bands chordwise", flights, ("chordwise",), True),
+           ("calibration bands Table 1 spanwise", table1_flights, (), True)]

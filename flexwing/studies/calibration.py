@@ -584,6 +584,17 @@ def range_at(df: pd.DataFrame, H: float) -> float:
     return float(x[k - 1] + f * (x[k] - x[k - 1]))
 
 
+def from_H(df: pd.DataFrame, H: float) -> pd.DataFrame:
+    """The flight from H as the prefix of a longer fall (same release, same equations): the
+    output samples above z = -H and the landing, linear between the samples on either side
+    of it (as :func:`range_at`)."""
+    z = df["z"].to_numpy()
+    k = int(np.nonzero(z <= -H)[0][0])
+    f = (-H - z[k - 1]) / (z[k] - z[k - 1])
+    land = df.iloc[k - 1] + f * (df.iloc[k] - df.iloc[k - 1])
+    return pd.concat([df.iloc[:k], land.to_frame().T], ignore_index=True)
+
+
 def _predict_one(u) -> dict:
     r"""Everything a measurement row compares, under coefficients
     :math:`e^u \theta_\text{paper}`."""
@@ -607,6 +618,7 @@ def _predict_one(u) -> dict:
                        ctrl.df, paper.materials.g))),
                    range=range_at(ctrl.df, H), range_loo=range_at(ctrl.df, H_loo_c),
                    tips_beta=tt["beta"], tips_range=range_at(tips.df, H),
+                   tips_half_turns=float(metrics.half_turns_turned(from_H(tips.df, H))),
                    tips_range_loo=range_at(tips.df, H_loo_t))
         out["gain"] = 100 * (out["tips_range"] / out["range"] - 1)
     except (errors.FlightError, ValueError, IndexError) as exc:
