@@ -196,10 +196,16 @@ def test_draw_measures_are_the_rows_own_measures():
              "chord.sharp_drop": checks.chordwise_slope_ratio("thick_edges"),
              "chord.sharp_transient": checks.chordwise_slope_ratio("thick_edges", "transient"),
              "chord.gradual_middle": checks.chordwise_slope_ratio("thick_middle",
-                                                                  symmetric=True)}
+                                                                  symmetric=True),
+             "flight.all_tumble": checks.tumbling_fraction(),
+             "flight.ranges_all": checks.measured_ranges_fraction(),
+             "span.tips_up_sim": checks.bend_extreme("flexible_tips"),
+             "span.base_down_sim": checks.bend_extreme("flexible_base"),
+             "span.flapping": checks.flapping_amplitude_min()}
+    tables = {"spanwise": span, "chordwise": chord, "table1": checks._table1_rows()}
     assert set(point) == set(checks.DRAW_MEASURES)
     for row, (kind, measure) in checks.DRAW_MEASURES.items():
-        v = measure(span if kind == "spanwise" else chord)
+        v = measure(tables[kind])
         assert v == pytest.approx(point[row], rel=1e-3, abs=1e-3), row
 
 
@@ -225,3 +231,43 @@ def test_band_verdict_of_a_bound_is_its_side():
     assert claims.stated_interval(s)[1] == pytest.approx(checks.range_noise_floor())
     assert claims.verdict_95(s, (0.0, 0.01)) == "consistent at 95 %"
     assert claims.verdict_95(s, (0.01, 0.02)) == "inconsistent at 95 %"
+
+
+def test_table1_band_flights_fly_the_registrys_designs(monkeypatch):
+    """The Table 1 band flights fly the spanwise designs the registry's Table 1 rows read, and
+    the draws' tables hold every Table 1 design once (6 spanwise, 8 chordwise with the control
+    in each family, as ``checks._table1_rows``); a flight list that misses one is an error."""
+    from flexwing.studies import bands
+
+    assert bands.TABLE1_SPANWISE == checks.SPANWISE_TABLE1
+    n = len(checks._table1_rows())
+    tables = checks._draw_tables("table1")
+    assert {len(t) for _, _, t in tables} == {n}
+    assert len(tables) == len(bands._draws().iloc[::bands.TABLE1_STRIDE])
+    real = bands.table1_flights()
+    monkeypatch.setattr(bands, "table1_flights", lambda: real[real["ratio"] != 0.25])
+    with pytest.raises(ValueError, match="Table 1 rows read"):
+        checks._table1_band_flights()
+
+
+def test_prefix_of_a_long_fall_is_the_flight_from_H():
+    """A Table 1 band flight reads the flight from H off the prefix of its long fall: under the
+    paper's coefficients, its half-turns, range and hinge summaries are the flight from H's."""
+    from flexwing.flight import metrics, simulate, sweeps
+    from flexwing.paper import designs
+    from flexwing.paper.constants import PAPER
+    from flexwing.studies import bands
+
+    H = float(bands._draws()["H"].iloc[0])
+    theta = [getattr(PAPER.aero, n) for n in calibration.RIGID.parameters]
+    row = bands._table1_one((0, theta, H, "flexible_tips", 0.25, None))
+    paper = calibration.paper_for(theta)
+    f = simulate.fly(designs.Wing("flexible_tips", 0.25, paper), H=H, paper=paper,
+                     rtol=calibration.RTOL)
+    direct = sweeps.hinge_columns(f.df)
+    assert row["status"] == "ok" and row["terminal_status"] == "ok"
+    assert row["range"] == pytest.approx(f.range, abs=1e-5)
+    assert row["half_turns"] == pytest.approx(metrics.half_turns_turned(f.df), abs=2e-3)
+    assert row["deflection"] == pytest.approx(direct["deflection"], abs=1e-3)
+    assert row["deflection_amplitude"] == pytest.approx(direct["deflection_amplitude"],
+                                                        abs=1e-3)

@@ -135,3 +135,115 @@ def test_synthetic_sweep_is_outside(monkeypatch):
 def test_tumbles_definition():
     ok = criteria.tumbles(["ok", "ok", "ok", "folds"], [1.0, 2.0, np.nan, 9.0])
     assert ok.tolist() == [False, True, True, False]
+
+
+# ------------------------------------------------ the same rule on the 95 % band's verdict
+def _band_verdicts_without_non_tumbling(monkeypatch, ids) -> dict:
+    """{id: band verdict} of ``ids`` (rows of ``checks.DRAW_MEASURES``) with the posterior
+    draws' spanwise flights that land with fewer than ``criteria.MIN_HALF_TURNS`` half-turns
+    removed by this test's own means (the band flights replaced, not the registry's switch);
+    "not computable" when too few draws give the measure a value."""
+    from flexwing.paper import designs
+    from flexwing.studies import bands, calibration
+
+    real_fl, real_t1, real_pred = bands.flights, bands.table1_flights, calibration.predictive
+
+    def mark(df):
+        df = df.copy()
+        off = (df["family"].isin(designs.SPANWISE) & (df["status"] == "ok")
+               & (df["half_turns"].fillna(np.inf) < criteria.MIN_HALF_TURNS))
+        df.loc[off, "status"] = "does not tumble (removed by tests/test_validity.py)"
+        return df
+
+    def pred():
+        df = real_pred()
+        off = df["tips_half_turns"].fillna(np.inf) < criteria.MIN_HALF_TURNS
+        df.loc[off, "tips_range"] = np.nan
+        return df
+
+    monkeypatch.setattr(bands, "flights", lambda kind, *a, **k: mark(real_fl(kind, *a, **k)))
+    monkeypatch.setattr(bands, "table1_flights", lambda *a, **k: mark(real_t1(*a, **k)))
+    monkeypatch.setattr(calibration, "predictive", pred)
+    checks._draw_tables.cache_clear()
+    out = {}
+    try:
+        for i in ids:
+            c = claims.get(i)
+            try:
+                out[i] = claims.verdict_95(c, claims.predictive(c))
+            except ValueError:
+                out[i] = "not computable"
+    finally:
+        monkeypatch.undo()
+        checks._draw_tables.cache_clear()
+    return out
+
+
+def test_no_band_verdict_rests_on_non_tumbling_flights(score, monkeypatch):
+    """A band verdict of a row that reads spanwise flights is 'outside the model's validity'
+    exactly when it changes once the draws' non-tumbling flights are taken out."""
+    s = score.set_index("id")
+    ids = [i for i, (kind, _) in checks.DRAW_MEASURES.items()
+           if kind in ("spanwise", "table1")]
+    assert ids and all(s.loc[i, "tumbling only"] != "" for i in ids)  # they read flights
+    after = _band_verdicts_without_non_tumbling(monkeypatch, ids)
+    for i in ids:
+        c = claims.get(i)
+        before = claims.verdict_95(c, (s.loc[i, "pi95 low"], s.loc[i, "pi95 high"]))
+        expected = claims.OUTSIDE if after[i] != before else before
+        assert s.loc[i, "verdict 95%"] == expected, (i, before, after[i])
+
+
+def test_band_rule_can_fail(monkeypatch):
+    """The band's validity rule on a made-up band: a band that meets the paper's bound only
+    with the draws' non-tumbling flights is outside the model's validity; one the tumbling
+    flights leave where it was keeps its verdict; a row that reads no flights is not tested."""
+    c = claims.get("span.flapping")  # "> 0.3 mm"
+    reads = {"moved": False}  # a row that reads flights (tumbling_validity's finding)
+    band = (0.2, 0.5)
+
+    def shrinks(row):
+        return (0.0, 0.1) if criteria.only_tumbling() else band
+
+    def none_left(row):
+        if criteria.only_tumbling():
+            raise ValueError("only 0% of the posterior weight gives its measure a value")
+        return band
+
+    monkeypatch.setattr(claims, "predictive", shrinks)
+    v, text = claims.band_validity(c, band, reads)
+    assert v == claims.OUTSIDE and "0 to 0.1 (inconsistent at 95 %)" in text
+    assert claims.band_validity(c, band, None) == ("consistent at 95 %", "")
+    monkeypatch.setattr(claims, "predictive", none_left)
+    assert claims.band_validity(c, band, reads)[0] == claims.OUTSIDE
+    monkeypatch.setattr(claims, "predictive", lambda row: band)
+    assert claims.band_validity(c, band, reads) == ("consistent at 95 %", "")
+
+
+def test_draw_tables_mark_non_tumbling_flights(monkeypatch):
+    """Inside the tumbling-only switch a draw's spanwise flight with too few half-turns stops
+    counting: the smallest flapping amplitude moves when the smallest one is made to tumble
+    less than the test asks."""
+    from flexwing.studies import bands
+
+    real = bands.table1_flights()
+    fake = real.copy()
+    fake["half_turns"] = np.where(fake["family"] == "flexible_tips", 1.0, fake["half_turns"])
+    monkeypatch.setattr(bands, "table1_flights", lambda *a, **k: fake)
+    checks._draw_tables.cache_clear()
+    try:
+        every = checks.draw_measures("span.flapping")
+        with criteria.tumbling_only():
+            tumbling = checks.draw_measures("span.flapping")
+        at_all = checks.draw_measures("flight.all_tumble")
+    finally:
+        monkeypatch.undo()
+        checks._draw_tables.cache_clear()
+    base_only = []  # the tumbling base wings alone
+    for (_, _, t) in checks._draw_tables("table1"):
+        t = t[(t["family"] == "flexible_base") & (t["status"] == "ok")
+              & (t["half_turns"] >= criteria.MIN_HALF_TURNS)]
+        base_only.append(checks._flapping_min_of(t))
+    assert np.allclose(tumbling["value"], base_only, equal_nan=True)
+    assert not np.allclose(every["value"], tumbling["value"], equal_nan=True)
+    assert (at_all["value"] < 1).all()  # no tip wing tumbles in the made-up table

@@ -23,6 +23,7 @@ claims registry and the chapters.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import math
 import sys
@@ -129,8 +130,12 @@ def tip_displacements(family: str, ratios=None, model: str = "paper"):
     """Mean tip displacement (mm, > 0 up) at the horizontal instants of the second half of each
     flight, for the designs of ``family`` that fly to the ground (under ``model``)."""
 
-    df = spanwise_sweep(family, model)
-    df = df[(df["status"] == "ok") & (df["ratio"] < 1)]
+    return _tip_displacements_of(spanwise_sweep(family, model), family, ratios)
+
+
+def _tip_displacements_of(df, family: str, ratios=None) -> pd.DataFrame:
+    """:func:`tip_displacements` of a table of spanwise flights."""
+    df = df[(df["family"] == family) & (df["status"] == "ok") & (df["ratio"] < 1)]
     if ratios is not None:
         keep = np.isclose(df["ratio"].to_numpy()[:, None], np.asarray(ratios)[None, :]).any(1)
         df = df[keep]
@@ -147,6 +152,12 @@ def bend_extreme(family: str, ratios=None, model: str = "paper") -> float:
     the built range), under ``model`` (``CHECK_MODELS``)."""
     ratios = _spanwise_tested() if ratios is None else ratios
     z = tip_displacements(family, ratios, model)["tip displacement (mm)"]
+    return _bend_extreme_of(family, z)
+
+
+def _bend_extreme_of(family: str, z) -> float:
+    """:func:`bend_extreme` of the tip displacements ``z`` (mm) of the flying designs."""
+    z = np.asarray(z, float)
     if len(z) == 0:
         return math.nan
     return float(z.min()) if family == "flexible_tips" else float(z.max())
@@ -553,9 +564,19 @@ def tumbling_fraction(model: str = "paper") -> float:
     at least ``criteria.MIN_HALF_TURNS`` half-turns on the way (``criteria.tumbles``), under
     ``model`` for the spanwise designs (the chordwise ones fly the rigid model under every
     model, and their status says whether they settle into tumbling)."""
-    df = _table1_rows(model)
-    turned = df["half_turns"] if "half_turns" in df else np.full(len(df), np.nan)
-    return float(criteria.tumbles(df["status"], turned).mean())
+    return _tumbling_fraction_of(_table1_rows(model))
+
+
+def _turned(df) -> np.ndarray:
+    """The half-turn counts of a table of flights (NaN where it keeps none: a chordwise sweep,
+    whose status says whether it settles into tumbling)."""
+    return (df["half_turns"].to_numpy(float) if "half_turns" in df
+            else np.full(len(df), np.nan))
+
+
+def _tumbling_fraction_of(df) -> float:
+    """:func:`tumbling_fraction` of a table of Table 1 flights (every design, flying or not)."""
+    return float(criteria.tumbles(df["status"], _turned(df)).mean())
 
 
 def coupled_row(family: str, ratio: float) -> dict:
@@ -576,9 +597,13 @@ def measured_ranges_fraction(quantity: str | None = None, model: str = "paper") 
     """Fraction of the tumbling Table 1 designs whose beta, V and Omega (or only
     ``quantity``) lie inside the ranges the paper measured over its wings, under ``model``
     for the spanwise designs (``CHECK_MODELS``; the chordwise ones fly the rigid model)."""
-    df = _table1_rows(model)
-    turned = df["half_turns"] if "half_turns" in df else np.full(len(df), np.nan)
-    df = df[criteria.tumbles(df["status"], turned)]  # the paper measured tumbling wings
+    return _ranges_fraction_of(_table1_rows(model), quantity)
+
+
+def _ranges_fraction_of(df, quantity: str | None = None) -> float:
+    """:func:`measured_ranges_fraction` of a table of Table 1 flights (terminal beta, V,
+    Omega)."""
+    df = df[criteria.tumbles(df["status"], _turned(df))]  # the paper measured tumbling wings
     keys = {"beta": "flight.beta", "V": "flight.V", "Omega": "flight.Omega"}
     inside = np.ones(len(df), bool)
     for q, cid in keys.items():
@@ -595,13 +620,23 @@ def measured_ranges_sensitivity(model: str = "paper") -> dict:
 def flapping_amplitude_min(model: str = "paper") -> float:
     """Smallest flapping amplitude at the tip (mm), (pane length) x sin(max abs(gamma)) over the
     second half of the flight, over the flying Table 1 spanwise designs, under ``model``."""
-    out = []
-    for fam in designs.SPANWISE:
-        df = spanwise_sweep(fam, model)
-        df = df[(df["status"] == "ok") & np.isclose(
-            df["ratio"].to_numpy()[:, None], np.asarray(_spanwise_tested())[None, :]).any(1)]
-        out += [1e3 * criteria.tip_displacement(a, _pane_length(fam, r))
-                for r, a in zip(df["ratio"], df["deflection_amplitude"], strict=True)]
+    return _flapping_min_of(pd.concat([spanwise_sweep(f, model) for f in designs.SPANWISE],
+                                      ignore_index=True))
+
+
+def _on_ratios(df, ratios) -> pd.DataFrame:
+    """The rows of ``df`` at one of ``ratios``."""
+    return df[np.isclose(df["ratio"].to_numpy(float)[:, None],
+                         np.asarray(ratios, float)[None, :]).any(1)]
+
+
+def _flapping_min_of(df) -> float:
+    """:func:`flapping_amplitude_min` of a table of spanwise flights (both families): over the
+    flying Table 1 designs inside the built range."""
+    df = _on_ratios(df[df["status"] == "ok"], _spanwise_tested())
+    out = [1e3 * criteria.tip_displacement(a, _pane_length(fam, r))
+           for fam, r, a in zip(df["family"], df["ratio"], df["deflection_amplitude"],
+                                strict=True)]
     return min(out) if out else math.nan
 
 
@@ -1069,6 +1104,13 @@ def _chord_slope(family: str, column: str = "range", symmetric: bool = False):
     return f
 
 
+def _bend_of_table(family: str):
+    def f(t):
+        z = _tip_displacements_of(t, family, _spanwise_tested())["tip displacement (mm)"]
+        return _bend_extreme_of(family, z)
+    return f
+
+
 #: {row id: (kind of band sweep, the row's measure of one draw's table)}: every measurement row
 #: that rests on a trend or comparison over the band grid.
 DRAW_MEASURES = {
@@ -1089,31 +1131,85 @@ DRAW_MEASURES = {
     "chord.sharp_drop": ("chordwise", _chord_slope("thick_edges")),
     "chord.sharp_transient": ("chordwise", _chord_slope("thick_edges", "transient")),
     "chord.gradual_middle": ("chordwise", _chord_slope("thick_middle", symmetric=True)),
+    # flexwing's Table 1 designs (studies.bands.table1_flights with the chordwise band flights
+    # at the Table 1 ratios): the row's own function on one draw's table
+    "flight.all_tumble": ("table1", _tumbling_fraction_of),
+    "flight.ranges_all": ("table1", _ranges_fraction_of),
+    "span.tips_up_sim": ("table1", _bend_of_table("flexible_tips")),
+    "span.base_down_sim": ("table1", _bend_of_table("flexible_base")),
+    "span.flapping": ("table1", _flapping_min_of),
 }
 
 
+def _mark_non_tumbling(t: pd.DataFrame) -> pd.DataFrame:
+    """Inside ``criteria.tumbling_only``, the spanwise flights of a band table that land
+    without tumbling (``criteria.tumbles`` of their half-turn count) marked as not flying, as
+    :func:`spanwise_sweep` marks the sweeps' (the validity rule's second look); else ``t``."""
+    if not criteria.only_tumbling():
+        return t
+    t = t.copy()
+    span = t["family"].isin(designs.SPANWISE).to_numpy()
+    off = span & (t["status"] == "ok").to_numpy() & ~criteria.tumbles(t["status"], _turned(t))
+    t.loc[off, "status"] = (f"does not tumble (fewer than {criteria.MIN_HALF_TURNS:g} "
+                            "half-turns before landing)")
+    return t
+
+
+#: flexwing's Table 1 spanwise designs the registry's Table 1 rows read (below 1, inside the
+#: built range); ``studies.bands.TABLE1_SPANWISE`` flies them under the draws.
+SPANWISE_TABLE1 = _spanwise_tested()
+
+
+def _table1_band_flights() -> pd.DataFrame:
+    """The Table 1 designs under the draws that fly them: the spanwise ones of
+    ``studies.bands.table1_flights`` and the chordwise ones (Table 1's W_r/W inside the built
+    range, as :func:`_table1_rows`) of the chordwise band flights, whose half-turn count is
+    dropped: as in the point value, a chordwise flight's status says whether it settles into
+    tumbling."""
+    from flexwing.studies import bands
+
+    span = bands.table1_flights()
+    flown = tuple(round(float(r), 9) for r in sorted(set(span["ratio"])))
+    if flown != tuple(round(r, 9) for r in SPANWISE_TABLE1):
+        raise ValueError(f"the Table 1 band flights fly L_r/L = {flown}; the registry's Table 1 "
+                         f"rows read {SPANWISE_TABLE1}")
+    ch = bands.flights("chordwise")
+    ch = _on_ratios(ch[ch["draw"].isin(span["draw"])],
+                    [r for r in designs.TABLE1_CHORDWISE_RATIOS if criteria.built(r)])
+    return pd.concat([span, ch.assign(half_turns=math.nan)], ignore_index=True)
+
+
 @functools.cache
-def _draw_tables(kind: str) -> tuple:
-    """((draw, weight, table), ...) of the band flights of ``kind``, one table per flown draw;
-    spanwise, with the draw's L_r/L = 0.75 tip wing of ``calibration.predictive`` added."""
+def _draw_tables(kind: str, tumbling_only: bool = False) -> tuple:
+    """((draw, weight, table), ...) of the band flights of ``kind`` ("spanwise", "chordwise"
+    or "table1": :func:`_table1_band_flights`), one table per flown draw; spanwise, with the
+    draw's L_r/L = 0.75 tip wing of ``calibration.predictive`` added. ``tumbling_only``: the
+    spanwise flights that do not tumble marked as not flying (:func:`_mark_non_tumbling`).
+    The spanwise and chordwise tables hold the flown designs only; a Table 1 table holds every
+    design (its rows count the ones that fail)."""
     from flexwing.studies import bands, calibration
 
-    fl = bands.flights(kind)
-    if kind == "spanwise":
-        pred = calibration.predictive()
-        extra = pd.DataFrame({
-            "draw": np.arange(len(pred)), "family": "flexible_tips",
-            "ratio": float(designs.OPTIMAL_TIPS),
-            "status": np.where(np.isfinite(pred["tips_range"].to_numpy(float)), "ok", "failed"),
-            "range": pred["tips_range"].to_numpy(float), "beta_flight": math.nan})
-        extra = extra[extra["draw"].isin(fl["draw"])]
-        on_grid = np.isclose(fl["ratio"], float(designs.OPTIMAL_TIPS)).any()
-        fl = fl if on_grid else pd.concat([fl, extra], ignore_index=True)
+    with (criteria.tumbling_only() if tumbling_only else contextlib.nullcontext()):
+        fl = _table1_band_flights() if kind == "table1" else bands.flights(kind)
+        if kind == "spanwise":
+            pred = calibration.predictive()
+            extra = pd.DataFrame({
+                "draw": np.arange(len(pred)), "family": "flexible_tips",
+                "ratio": float(designs.OPTIMAL_TIPS),
+                "status": np.where(np.isfinite(pred["tips_range"].to_numpy(float)), "ok",
+                                   "failed"),
+                "range": pred["tips_range"].to_numpy(float), "beta_flight": math.nan,
+                "half_turns": pred["tips_half_turns"].to_numpy(float)})
+            extra = extra[extra["draw"].isin(fl["draw"])]
+            on_grid = np.isclose(fl["ratio"], float(designs.OPTIMAL_TIPS)).any()
+            fl = fl if on_grid else pd.concat([fl, extra], ignore_index=True)
+        fl = _mark_non_tumbling(fl)
     out = []
     for d, t in fl.groupby("draw", sort=True):
         w = float(t["weight"].max())
-        # every measure reads flown designs only, in order of the ratio
-        t = t[t["status"] == "ok"].sort_values(["family", "ratio"], kind="stable")
+        # every measure reads flown designs only (a Table 1 row counts them all), by ratio
+        t = t if kind == "table1" else t[t["status"] == "ok"]
+        t = t.sort_values(["family", "ratio"], kind="stable")
         out.append((int(d), w, t.reset_index(drop=True)))
     return tuple(out)
 
@@ -1124,7 +1220,7 @@ def draw_measures(row_id: str) -> pd.DataFrame:
     validate.choice("row_id", row_id, tuple(DRAW_MEASURES))
     kind, measure = DRAW_MEASURES[row_id]
     rows = []
-    for d, w, t in _draw_tables(kind):
+    for d, w, t in _draw_tables(kind, criteria.only_tumbling()):
         try:
             v = float(measure(t))
         except (ValueError, IndexError, ZeroDivisionError):  # too few flying designs

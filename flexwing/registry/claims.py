@@ -56,7 +56,8 @@ The rows live in ``data/claims.toml``, one ``[[claim]]`` table each::
                measurement row (written to the scorecard's pi95 columns): the predictive
                interval of a measured number (``studies.calibration.predictive_95``), or the band
                of a trend or comparison over the posterior draws' flights
-               (``checks.band_95``); judged by the one rule of :func:`verdict_95`
+               (``checks.band_95``); judged by the one rule of :func:`verdict_95`, under the
+               validity rule (:func:`band_validity`) when the row reads spanwise flights
     predictive_claim  optional expression returning (low, high): the values the paper's
                statement allows in the band's quantity, for a row whose band is of its
                ``measure`` rather than its value (a sign claim banded by its counter-step)
@@ -121,7 +122,9 @@ Verdicts are never typed. :func:`evaluate` computes them, in this order:
   the validity rule fails (``criteria.OUTSIDE_RULE``, :func:`tumbling_validity`): the row reads
   spanwise flights, and its verdict changes (or cannot be judged) once the flights that do not
   tumble in its model are taken out. No row names it: the rule is applied to every claim row
-  that reads flights (``checks.reading_flights`` records which);
+  that reads flights (``checks.reading_flights`` records which). The same rule gives a
+  measurement row's "verdict 95%" when its band verdict changes once the posterior draws'
+  non-tumbling flights are taken out (:func:`band_validity`);
 * ``ambiguous reading``  (role claim) the ``readings`` disagree: one satisfies the claim,
   another does not (all readings agreeing give reproduced or differs);
 * ``reproduced``  (role claim) flexwing's value satisfies the claim within the tolerance; a
@@ -636,7 +639,20 @@ def predictive(c: Claim) -> tuple[float, float] | None:
     if c.predictive is None:
         return None
     lo, hi = _eval(c.predictive)
-    return _on_quantum(c, float(lo)), _on_quantum(c, float(hi))
+    return _band_end(c, float(lo)), _band_end(c, float(hi))
+
+
+def _band_end(c: Claim, v: float) -> float:
+    """A band's end as recorded: already rounded to the digits its bootstrap error supports
+    (``studies.calibration.rounded_quantiles``, ``predictive_95``), and rounded to the row's
+    resolution (:func:`_on_quantum`) only where those digits are finer than it. An end as
+    coarse as the resolution or coarser stays as it is: the resolution's multiples need not
+    hold it (0.1 on a row of quantum 0.0003 would become 0.0999, and 1 on an exact row of
+    quantum 2e-12 0.999999999999, which no longer meets the paper's 1)."""
+    if not math.isfinite(v):
+        return v
+    k = next((k for k in range(13) if round(v, k) == v), 12)
+    return v if 10.0 ** -k >= _quantum(c) else _on_quantum(c, v)
 
 
 def _on_quantum(c: Claim, v: float) -> float:
@@ -856,8 +872,44 @@ def judge(c: Claim) -> dict:
             "factor": f, "at": at}
 
 
+def band_validity(c: Claim, pi: tuple[float, float] | None,
+                  tumb: dict | None) -> tuple[str, str]:
+    """The second verdict (:func:`verdict_95` of the band ``pi``) under the validity rule
+    (``criteria.OUTSIDE_RULE``), the same rule as the point verdict's
+    (:func:`tumbling_validity`, whose finding ``tumb`` says whether the row reads flights): the
+    band is computed again inside ``criteria.tumbling_only``, where the posterior draws'
+    spanwise flights that do not tumble are marked as not flying
+    (``checks.draw_measures``); a band verdict that changes there, or that has nothing left to
+    judge, is "outside the model's validity". Returns (verdict 95%, the finding in words: ""
+    when the non-tumbling flights do not move the band)."""
+    if pi is None:
+        return "", ""
+    v = verdict_95(c, pi)
+    if tumb is None:  # the row reads no flights
+        return v, ""
+    with criteria.tumbling_only():
+        try:
+            pt = predictive(c)
+        except ValueError:  # too few draws give the measure a value without them
+            pt = None
+    if pt == pi:
+        return v, ""
+    if pt is None:
+        return OUTSIDE, ("95 % band over the posterior draws' tumbling flights: nothing left "
+                         f"to judge; the band verdict rests on wings the model fails to tumble "
+                         f"({OUTSIDE})")
+    vt = verdict_95(c, pt)
+    text = (f"95 % band over the posterior draws' tumbling flights: {pt[0]:g} to {pt[1]:g} "
+            f"({vt})")
+    if vt != v:
+        return OUTSIDE, (f"{text}; the band verdict rests on wings the model fails to tumble "
+                         f"({OUTSIDE})")
+    return v, text
+
+
 def _row(c: Claim) -> dict:
     sens_text = read_text = post_text = ""
+    v95 = band_text = ""
     val = meas = valid = None
     pi = None
     tumb = None
@@ -874,6 +926,7 @@ def _row(c: Claim) -> dict:
         post_text = "; ".join(f"{k}: {_sig(v)}" for k, v in (posterior(c) or {}).items())
         read_text = _choices_text(reads, c)
         pi = predictive(c)
+        v95, band_text = band_validity(c, pi, tumb)
         err = ""
     except Exception as exc:  # reported in the table; the test suite fails on it
         val, v, f, err = None, "error", None, f"{type(exc).__name__}: {exc}"
@@ -888,13 +941,14 @@ def _row(c: Claim) -> dict:
         "verdict at half": at.get("half", v), "verdict at double": at.get("double", v),
         "paper's model": c.paper_model, "paper's model quote": c.paper_model_quote,
         "readings": read_text, "valid": "" if valid is None else ("yes" if valid else "no"),
-        "valid reason": "; ".join(t for t in (c.valid_reason, tumb and tumb["text"]) if t),
+        "valid reason": "; ".join(t for t in (c.valid_reason, tumb and tumb["text"], band_text)
+                                  if t),
         "tumbling only": _tumbling_cell(c, tumb), "requires": c.requires,
         "pi95 low": None if pi is None else pi[0], "pi95 high": None if pi is None else pi[1],
         "tolerance": c.tolerance_text() if c.role != "setting" else "",
         "tol_reason": c.tol_reason, "sensitivity": sens_text, "posterior": post_text,
         "audit": c.audit, "computed by": c.compute or "", "note": err or c.note,
-        "verdict 95%": "" if pi is None else verdict_95(c, pi),
+        "verdict 95%": v95,
         "no band (why)": no_band(c),
     }
 
