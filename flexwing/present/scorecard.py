@@ -529,13 +529,39 @@ def label_docs() -> dict[str, str]:
     return out
 
 
+def predictive_band_text(row_id: str, unit: str = "") -> str | None:
+    """A measured number's 95 % predictive interval (``studies.calibration.MEASUREMENT_ROWS``)
+    as printed: its ends at the decimal of their Monte Carlo error (the bootstrap standard
+    deviation over the flown draws, ``calibration.interval_error``, rounded up to one
+    significant digit), followed by that error: "0.6 to 1.5 g (ends ± 0.2 g)". The recorded
+    ends (the scorecard's pi95 columns) keep only the digits twice the error supports; for
+    ``s_span.a_approx_g`` (0.63 to 1.50 g, ends ± 0.15 g) that is none, and "1 to 2" alone
+    would read as an acceleration of 1 to 2 g. None for any other row."""
+    from flexwing.studies import calibration as cal
+
+    if row_id not in cal.MEASUREMENT_ROWS:
+        return None
+    lo, hi = cal.predictive_interval(row_id)
+    err = cal.interval_error(row_id)
+    if not (err > 0 and math.isfinite(err)):
+        return None
+    d = -math.floor(math.log10(err))
+    e = math.ceil(round(err * 10**d, 9)) / 10**d  # one significant digit, rounded up
+    d = max(0, -math.floor(math.log10(e)))  # 0.95 rounds up to 1
+    return f"{lo:.{d}f} to {hi:.{d}f}{unit} (ends ± {e:.{d}f}{unit})"
+
+
 def band_words(row) -> str:
     """The calibrated 95 % band of a measurement row in words ("" when it has none): the
-    predictive interval of a measured number, or the band over the posterior draws of the
-    trend or comparison the row rests on (of its measure, for a sign claim)."""
+    predictive interval of a measured number (:func:`predictive_band_text`), or the band over
+    the posterior draws of the trend or comparison the row rests on (of its measure, for a
+    sign claim)."""
     lo, hi = row.get("pi95 low"), row.get("pi95 high")
     if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in (lo, hi)):
         return ""
+    text = predictive_band_text(str(row["id"]), _unit(row["unit"]))
+    if text is not None:
+        return f"calibrated 95 % band {text}"
     if _band_of_measure(row["id"]):
         m = row.get("measure")
         point = f", its value {_num(m)}" if isinstance(m, (int, float)) and math.isfinite(m) \
