@@ -219,7 +219,7 @@ def _table1_one(task) -> dict:
 @persistent
 def table1_flights(stride: int = TABLE1_STRIDE) -> pd.DataFrame:
     """flexwing's Table 1 spanwise designs (``TABLE1_SPANWISE``, both families) under every
-    ``stride``-th posterior draw that can fly (:func:`_table1_one`, one row each, with the
+    ``stride``-th posterior draw that can fly (``_table1_one``, one row each, with the
     draw's weight; a failed flight from H has weight 0 and its reason in ``status``). The
     chordwise Table 1 designs are on the chordwise band grid (:func:`flights`)."""
     stride = int(validate.real("stride", stride, 1, 8, why="every stride-th draw is flown"))
