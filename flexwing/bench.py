@@ -168,7 +168,8 @@ def calibration_rows() -> list:
     rows = [entry(f"calibration forward flight (rigid, {cal.FALL:g} m fall)", t, None,
                   note=f"{1 / t[0]:.0f} flights per second on one core")]
     print(f"calibration forward flight: {_fmt(t[0])}", flush=True)
-    studies_ = (cal.calibrate, cal.predictive, cal.variants, bands.flights, draw_flights.flights)
+    studies_ = (cal.calibrate, cal.predictive, cal.variants, bands.flights,
+                bands.table1_flights, draw_flights.flights)
     old = os.environ.get("FLEXWING_CACHE")
     with tempfile.TemporaryDirectory() as tmp:
         os.environ["FLEXWING_CACHE"] = tmp
@@ -181,6 +182,8 @@ def calibration_rows() -> list:
             tv = once(cal.variants)
             tb = {k: once(lambda k=k: bands.flights(k)) for k in ("spanwise", "chordwise")}
             nb = {k: len(bands.flights(k)) for k in tb}
+            t1 = once(bands.table1_flights)
+            n1 = len(bands.table1_flights())
             td = once(draw_flights.flights)
             dfl = draw_flights.flights()
             tf = once(added_mass.refit_flights)
@@ -216,6 +219,9 @@ def calibration_rows() -> list:
                 f"{n_flown / max(t_k[1], 1e-9):.0f} per CPU second)")
         rows.append(entry(f"calibration: {k} band sweeps (Fig. {fig}), all cores", t_k, None,
                           note=note))
+    rows.append(entry("calibration: Table 1 spanwise long falls (every "
+                      f"{bands.TABLE1_STRIDE}-th draw), all cores", t1, None,
+                      note=f"{n1} flights ({n1 / max(t1[1], 1e-9):.1f} per CPU second)"))
     n_d = {"release": len(dfl["release"]), "mass": int(dfl["mass"]["flights"].sum()),
            "map": len(dfl["map"])}
     n_draws_map = dfl["map"]["draw"].nunique()
@@ -233,7 +239,7 @@ def calibration_rows() -> list:
     rows.append(entry("calibration: measurement rows' bands from the draws' flights (no "
                       "flight)", tt, None,
                       note=f"{len(checks.DRAW_MEASURES)} measurement rows"))
-    parts = (tc, tp, tv, *tb.values(), td, tf, tt)
+    parts = (tc, tp, tv, *tb.values(), t1, td, tf, tt)
     rows.append(entry("calibration, bands and refit together (cold book's added time)",
                       (sum(p[0] for p in parts), sum(p[1] for p in parts)), None,
                       note="budget of #24: <= 30 s on 2 cores"))
