@@ -153,8 +153,8 @@ def _fmt(s):
 
 def calibration_rows() -> list:
     """The calibration (studies.calibration), its bands and the added-mass refit from an empty
-    study cache, as ``make prefill`` computes them: the forward flight, the two calibrations
-    side by side, the flown posterior draws, the band sweeps, the rows' own flights under the
+    study cache, as ``make prefill`` computes them: the forward flight, the two calibrations,
+    the flown posterior draws, the band sweeps, the rows' own flights under the
     draws (studies.draw_flights) and the refit's test flights, with flights per second, the
     chains' length and their effective samples."""
     import numpy as np
@@ -176,7 +176,8 @@ def calibration_rows() -> list:
         try:
             for fn in studies_:
                 fn.cache_clear()
-            tc = once(added_mass.calibrations_side_by_side)
+            tc = once(cal.calibrate)
+            tr = once(added_mass.refit)
             res, refit = cal.calibrate(), added_mass.refit()
             tp = once(cal.predictive)
             tv = once(cal.variants)
@@ -204,8 +205,10 @@ def calibration_rows() -> list:
                 f"{cal.N_STEPS} steps, tau {np.max(s['tau']):.0f} steps, effective samples "
                 f">= {np.min(s['ess']):.0f}")
 
-    rows.append(entry("calibration and added-mass refit, side by side, all cores", tc, None,
-                      note=f"calibration: {chain(res)}; refit: {chain(refit)}"))
+    rows.append(entry("calibration: design flights, chains, flown draws, all cores", tc, None,
+                      note=chain(res)))
+    rows.append(entry("added-mass refit: design flights, chains, flown draws, all cores", tr,
+                      None, note=chain(refit)))
     rows.append(entry("calibration: predictive bands (rigid + tip wing per draw), all cores",
                       tp, None, note=f"{2 * cal.N_DRAWS} flights "
                                      f"({2 * cal.N_DRAWS / tp[0]:.1f} per second)"))
@@ -239,7 +242,7 @@ def calibration_rows() -> list:
     rows.append(entry("calibration: measurement rows' bands from the draws' flights (no "
                       "flight)", tt, None,
                       note=f"{len(checks.DRAW_MEASURES)} measurement rows"))
-    parts = (tc, tp, tv, *tb.values(), t1, td, tf, tt)
+    parts = (tc, tr, tp, tv, *tb.values(), t1, td, tf, tt)
     rows.append(entry("calibration, bands and refit together (cold book's added time)",
                       (sum(p[0] for p in parts), sum(p[1] for p in parts)), None,
                       note="budget of #24: <= 30 s on 2 cores"))

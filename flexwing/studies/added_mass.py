@@ -161,26 +161,6 @@ def refit() -> dict:
     return calibration.calibrate(model=REFIT)
 
 
-def _refit_into_cache() -> None:
-    refit()
-
-
-def calibrations_side_by_side() -> None:
-    """The chapter's calibration (``calibration.calibrate()``) and the refit (:func:`refit`)
-    computed at the same time, the refit in a second process, both into the study cache. Each
-    spends about half its time in its chains on the emulator, on one core, while the other's
-    design flights can use the second core; one after the other, a core idled through every
-    chain. Each is the same computation as alone (seeded; a flight's result does not depend on
-    the process that flies it)."""
-    from concurrent.futures import ProcessPoolExecutor
-
-    calibration._prepare()  # the second process starts with the compiled models
-    with ProcessPoolExecutor(max_workers=1) as other:
-        beside = other.submit(_refit_into_cache)
-        calibration.calibrate()
-        beside.result()
-
-
 def refit_median() -> dict:
     """The refit's posterior median of each coefficient, rounded to the digits its Monte Carlo
     error supports (:func:`flexwing.studies.calibration.monte_carlo_error`), with e = 0: the
@@ -714,7 +694,7 @@ def lyapunov_max(I_star: float = 2.2, members: int = LYAP_MEMBERS, t_member: int
 
 #: Studies ``make prefill`` computes before the chapters run (``flexwing.prefill``).
 PREFILL = [
-    ("calibration and added-mass refit, side by side", calibrations_side_by_side, (), True),
+    ("added mass: refit (calibration of REFIT)", refit, (), True),
     ("added mass: refit's chordwise test flights", refit_flights, (), True),
     ("added mass: APW what-if regimes", what_if_table, (), "long"),
     ("added mass: APW regime scan (rectangle)", regime_scan, ("rectangle",)),
