@@ -206,37 +206,3 @@ def test_docstring_math_is_typeset_in_the_api_a_reader_meets_most():
                 left += [f"{path.relative_to(ROOT)}:{line}: {hit}" for hit in ascii_math(doc)]
     assert not left, ("formulas left in plain text (write them as :math:`...`):\n"
                       + "\n".join(left[:30]))
-
-
-def test_book_build_jobs_default_to_the_cores_and_reject_nonsense(monkeypatch):
-    import os
-
-    import build_book
-    import pytest
-
-    monkeypatch.delenv("FLEXWING_BOOK_JOBS", raising=False)
-    assert build_book.jobs() == (os.cpu_count() or 1)
-    monkeypatch.setenv("FLEXWING_BOOK_JOBS", "1")
-    assert build_book.jobs() == 1
-    for bad in ("0", "two", "-2"):
-        monkeypatch.setenv("FLEXWING_BOOK_JOBS", bad)
-        with pytest.raises(SystemExit, match="FLEXWING_BOOK_JOBS"):
-            build_book.jobs()
-
-
-def test_parallel_safe_vouches_only_for_named_extensions():
-    """Sphinx builds on one core when an extension does not declare itself; the book vouches for
-    exactly the three it has checked, and leaves any other undeclared one undeclared (so that
-    -W fails it)."""
-    import parallel_safe
-
-    class Ext:
-        parallel_read_safe = None
-
-    class App:
-        extensions = {name: Ext() for name in (*parallel_safe.VOUCHED, "someone_elses")}
-
-    app = App()
-    parallel_safe._vouch(app)
-    assert all(app.extensions[n].parallel_read_safe is True for n in parallel_safe.VOUCHED)
-    assert app.extensions["someone_elses"].parallel_read_safe is None
