@@ -58,8 +58,7 @@ $(STAMP): environment.txt pyproject.toml
 #   execute   the chapters whose code has no cached execution, one kernel per core, into
 #             jupyter-cache (tools/execute_book.py); the build below then only reads the cache;
 #   notebooks the .ipynb download of each changed chapter;
-#   build     jupyter-book on all cores (tools/build_book.py), strict (-W -n --keep-going),
-#             incremental; in CI (CI=true) and on a
+#   build     jupyter-book, strict (-W -n --keep-going), incremental; in CI (CI=true) and on a
 #             fresh clone every page is read (--all).
 # When the package, its data or the book's configuration change, the execution cache and
 # Sphinx's saved state are dropped (cache-check), so no page shows numbers of older code.
@@ -117,7 +116,7 @@ book-facts:
 $(BOOK_STAMP): $(BOOK_INPUTS) $(PKG_FILES) $(EXEC_STAMP) $(NOTEBOOK_STAMP) $(CACHE_KEY) \
                $(BOOK_FACTS)
 	@$(BIN)/python tools/api_modules.py
-	FLEXWING_BOOK_BUILD=1 $(BIN)/python tools/build_book.py build book $(BOOK_FLAGS) \
+	FLEXWING_BOOK_BUILD=1 $(BIN)/jupyter-book build book $(BOOK_FLAGS) \
 	  || { rm -rf book/_build/.doctrees; exit 1; }
 	@test -f book/_build/html/index.html
 	$(BIN)/python tools/export_notebooks.py resolve $(CHAPTERS)

@@ -45,7 +45,6 @@ sphinx:
     numref_doctrees: _ext/
     a11y: _ext/
     provenance: _ext/
-    parallel_safe: _ext/
   extra_extensions:
     - sphinx-mathjax-offline
     - sphinx.ext.autodoc

@@ -10,7 +10,6 @@ again.
 Here each page is unpickled once per write phase for this read-only lookup, and the copy is
 dropped when the build finishes. The pages written are not affected: they are still read and
 resolved by Sphinx itself, and the numbers come from the same ``get_fignumber`` as before.
-In a parallel build each writing process keeps its own copies (safe for parallel writing).
 """
 
 from __future__ import annotations
@@ -44,4 +43,4 @@ def setup(app):
     StandardDomain._resolve_numref_xref = resolve_numref
     app.connect("env-updated", _clear)  # the pages were read again: forget the old copies
     app.connect("build-finished", _clear)
-    return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}
+    return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": False}
