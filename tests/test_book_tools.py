@@ -206,3 +206,18 @@ def test_docstring_math_is_typeset_in_the_api_a_reader_meets_most():
                 left += [f"{path.relative_to(ROOT)}:{line}: {hit}" for hit in ascii_math(doc)]
     assert not left, ("formulas left in plain text (write them as :math:`...`):\n"
                       + "\n".join(left[:30]))
+
+
+def test_a_wide_table_can_ask_to_be_cards_on_a_phone(monkeypatch):
+    """md_table's ``cards`` gives the table the class the phone's card layout reads
+    (flexwing.css, flexwing.js), beside ``compact``; without either, no class line."""
+    import pandas as pd
+
+    from flexwing.present import tables
+
+    monkeypatch.setenv("FLEXWING_BOOK_BUILD", "1")
+    df = pd.DataFrame({"id": ["a", "b"], "value": [1.0, 2.0]})
+    both = tables.md_table(df, "Two rows.", "tbl-x", compact=True, cards=True).data
+    assert ":class: flexwing-compact flexwing-cards\n" in both
+    assert ":class: flexwing-cards\n" in tables.md_table(df, "Two rows.", "tbl-x", cards=True).data
+    assert ":class:" not in tables.md_table(df, "Two rows.", "tbl-x").data

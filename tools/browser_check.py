@@ -226,11 +226,14 @@ ENLARGE_JS = r"""() => {
   return out;
 }"""
 
-#: the root discrepancies' table as cards on a phone (flexwing.css, flexwing.js)
+#: the pages whose wide tables are cards on a phone: the root discrepancies (scorecard) and the
+#: measurement rows with and without a band (calibration)
+CARD_PAGES = ("scorecard.html", "calibration.html")
+#: the tables of class flexwing-cards as cards on a phone (flexwing.css, flexwing.js)
 CARDS_JS = r"""(width) => {
   const out = [];
   const tables = document.querySelectorAll('table.flexwing-cards');
-  if (!tables.length) return ['no table of class flexwing-cards (the root discrepancies)'];
+  if (!tables.length) return ['no table of class flexwing-cards'];
   for (const t of tables) {
     const heads = Array.from(t.querySelectorAll('thead th')).map(h => h.innerText.trim());
     const rows = t.querySelectorAll('tbody tr');
@@ -531,14 +534,15 @@ def main(build=Path("book/_build/html"), shots=Path("book/_build/screenshots")) 
             page.wait_for_timeout(300)
             for msg in page.evaluate(PHONE_JS, PHONE["width"]):
                 soft.append(f"{name} at {PHONE['width']} px: {msg}")
-            if name == "scorecard.html":
+            if name in CARD_PAGES:
                 for msg in page.evaluate(CARDS_JS, PHONE["width"]):
                     soft.append(f"{name} at {PHONE['width']} px: {msg}")
                 print("  " + "; ".join(page.evaluate("window.__flexwingCards || []")))
                 cards = page.query_selector("table.flexwing-cards")
                 if cards:
                     cards.scroll_into_view_if_needed()
-                    page.screenshot(path=str(shots / "phone-roots.png"), full_page=False)
+                    shot = "phone-roots" if name == "scorecard.html" else f"phone-cards-{name[:-5]}"
+                    page.screenshot(path=str(shots / f"{shot}.png"), full_page=False)
             for page_name, shot in PHONE_SHOTS:
                 if page_name == name:
                     page.evaluate("window.scrollTo(0, 0)")

@@ -61,7 +61,8 @@ def typeset(text: str) -> str:
     return _SYMBOL_RE.sub(lambda m: m.group(1) or SYMBOLS_TYPESET[m.group(2)], str(text))
 
 
-def md_table(df: pd.DataFrame, caption: str, name: str, sig: int = 4, compact: bool = False):
+def md_table(df: pd.DataFrame, caption: str, name: str, sig: int = 4, compact: bool = False,
+             cards: bool = False):
     """A numbered MyST table (``{table}`` directive) from a DataFrame, as IPython Markdown.
 
     Floats are written by :func:`flexwing.base.formatting.fmt` with ``sig`` significant figures
@@ -69,7 +70,10 @@ def md_table(df: pd.DataFrame, caption: str, name: str, sig: int = 4, compact: b
     and the headers are typeset (:func:`typeset`); a column that holds one value in every row
     of a table of three or more rows is stated once in the caption instead. ``compact`` sets a table
     of many columns or long identifiers in smaller type and padding
-    (CSS class ``flexwing-compact``), so that it fits the page's column instead of scrolling."""
+    (CSS class ``flexwing-compact``), so that it fits the page's column instead of scrolling;
+    ``cards`` makes each row a card on a phone, each value headed by its column's name (CSS
+    class ``flexwing-cards``, book/_static/flexwing.css and flexwing.js), for a table too wide
+    for a phone's screen even in small type."""
     df, same = _fold_constant_columns(df)
     caption = typeset(caption)
     if same:  # stated before the provenance line, which ends the caption
@@ -91,7 +95,8 @@ def md_table(df: pd.DataFrame, caption: str, name: str, sig: int = 4, compact: b
     body = "\n".join(lines)
     if not os.environ.get("FLEXWING_BOOK_BUILD"):  # plain Jupyter: no MyST directive or role
         return Markdown(f"**{plain_roles(caption)}**\n\n{plain_roles(body)}\n")
-    cls = ":class: flexwing-compact\n" if compact else ""
+    classes = [c for c, on in (("flexwing-compact", compact), ("flexwing-cards", cards)) if on]
+    cls = f":class: {' '.join(classes)}\n" if classes else ""
     return Markdown(f":::{{table}} {caption}\n:name: {name}\n:align: center\n{cls}\n{body}\n:::\n")
 
 
