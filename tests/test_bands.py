@@ -339,3 +339,45 @@ def test_prefix_of_a_long_fall_is_the_flight_from_H():
     assert row["deflection"] == pytest.approx(direct["deflection"], abs=1e-3)
     assert row["deflection_amplitude"] == pytest.approx(direct["deflection_amplitude"],
                                                         abs=1e-3)
+
+
+def test_ranges_all_band_takes_the_designs_as_measured():
+    """flight.ranges_all's band judges each Table 1 design's beta, V and Omega as measured, by
+    the rule of the flight.beta, flight.V and flight.Omega intervals (calibration.measured):
+    a design one measurement error outside a measured range is inside in about 16 % of its
+    samples, not never; the model's own fraction (the row's point measure) is unchanged."""
+    from scipy.stats import norm
+
+    from flexwing.paper import quoted
+
+    lo_v = quoted.value("flight.V")[0]
+    sigma = calibration.ROW_SIGMA[calibration.MEASUREMENT_ROWS["flight.V"]]
+    t = pd.DataFrame({"status": ["ok"] * 2, "half_turns": [10.0, 10.0], "beta": [45.0, 45.0],
+                      "V": [lo_v - sigma, 1.7], "Omega": [40.0, 40.0]})
+    assert checks._ranges_fraction_of(t) == 0.5
+    f = np.array([checks.MEASURED["flight.ranges_all"](t, np.random.default_rng(s))
+                  for s in range(10)])
+    assert f.shape == (10, calibration.N_NOISE)
+    share = 2 * float(np.mean(f)) - 1  # the outside design's share of samples inside
+    assert share == pytest.approx(norm.cdf(-1.0), abs=0.05)  # 1000 samples: sd 0.012
+    # the band is taken over those samples, N_NOISE per draw, and the predictive intervals
+    # of the measured numbers draw theirs by the same function
+    w, y = checks.band_values("flight.ranges_all")
+    assert y.shape == (len(w), calibration.N_NOISE)
+    assert set(checks.MEASURED) <= set(checks.DRAW_MEASURES)
+    rng = np.random.default_rng(3)
+    a = calibration.measured([1.0, 2.0], 0.5, np.random.default_rng(3))
+    assert np.allclose(a, np.array([1.0, 2.0])[:, None]
+                       + 0.5 * rng.standard_normal((2, calibration.N_NOISE)))
+
+
+def test_quantiles_of_rows_of_samples_resample_whole_draws():
+    """A draw's row of measured values weighs as one draw: quantiles of equal rows are those
+    of one value per draw, and a single column gives rounded_quantiles' old result."""
+    rng = np.random.default_rng(5)
+    y, w = rng.normal(size=30), rng.uniform(0.5, 1.0, 30)
+    q1, e1 = calibration.quantiles_with_error(y, w)
+    q2, e2 = calibration.quantiles_with_error(np.repeat(y[:, None], 4, axis=1), w)
+    assert np.allclose(q1, q2) and np.allclose(e1, e2)
+    with pytest.raises(ValueError, match="per draw"):
+        calibration.quantiles_with_error(np.ones((3, 2)), [1.0, 1.0])

@@ -618,17 +618,31 @@ def measured_ranges_fraction(quantity: str | None = None, model: str = "paper") 
     return _ranges_fraction_of(_table1_rows(model), quantity)
 
 
-def _ranges_fraction_of(df, quantity: str | None = None) -> float:
+#: The paper's measured ranges a Table 1 design's terminal state is set against, by the
+#: registry row of the control's own value of that quantity.
+MEASURED_RANGE_ROWS = {"beta": "flight.beta", "V": "flight.V", "Omega": "flight.Omega"}
+
+
+def _ranges_fraction_of(df, quantity: str | None = None, rng=None):
     """:func:`measured_ranges_fraction` of a table of Table 1 flights (terminal beta, V,
-    Omega)."""
+    Omega). ``rng`` (a numpy Generator): the values a measurement would give instead of the
+    model's, as the bands of ``flight.beta``, ``flight.V`` and ``flight.Omega`` take them
+    (:func:`flexwing.studies.calibration.measured`, with each of those rows' error): an array
+    of ``calibration.N_NOISE`` fractions, one per measured sample."""
+    from flexwing.studies import calibration
+
     df = df[criteria.tumbles(df["status"], _turned(df))]  # the paper measured tumbling wings
-    keys = {"beta": "flight.beta", "V": "flight.V", "Omega": "flight.Omega"}
-    inside = np.ones(len(df), bool)
-    for q, cid in keys.items():
+    n = 1 if rng is None else calibration.N_NOISE
+    inside = np.ones((len(df), n), bool)
+    for q, cid in MEASURED_RANGE_ROWS.items():
         if quantity is None or quantity == q:
             lo, hi = quoted.value(cid)
-            inside &= (df[q] >= lo).to_numpy() & (df[q] <= hi).to_numpy()
-    return float(inside.mean()) if len(df) else math.nan
+            v = df[q].to_numpy(float)
+            v = v[:, None] if rng is None else calibration.measured(
+                v, calibration.ROW_SIGMA[calibration.MEASUREMENT_ROWS[cid]], rng)
+            inside &= (v >= lo) & (v <= hi)
+    f = inside.mean(axis=0) if len(df) else np.full(n, math.nan)
+    return float(f[0]) if rng is None else f
 
 
 def measured_ranges_sensitivity(model: str = "paper") -> dict:
@@ -1177,6 +1191,14 @@ DRAW_MEASURES = {
 }
 
 
+#: The rows whose measure sets measured quantities against the paper's measured ranges: their
+#: band is of what a measurement would give, by the rule of the measured-number rows
+#: (:func:`flexwing.studies.calibration.measured`: each quantity plus its row's measurement
+#: error, ``calibration.N_NOISE`` samples per draw). {row id: the measure of one draw's table
+#: and a Generator, giving N_NOISE values}.
+MEASURED = {"flight.ranges_all": lambda t, rng: _ranges_fraction_of(t, rng=rng)}
+
+
 def _mark_non_tumbling(t: pd.DataFrame) -> pd.DataFrame:
     """Inside ``criteria.tumbling_only``, the spanwise flights of a band table that land
     without tumbling (``criteria.tumbles`` of their half-turn count) marked as not flying, as
@@ -1270,18 +1292,40 @@ def draw_measures(row_id: str) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def band_values(row_id: str) -> tuple[np.ndarray, np.ndarray]:
+    """(weights, values) the band of row ``row_id`` is taken over, one per flown draw: the
+    row's measure (:func:`draw_measures`), or for a ``MEASURED`` row a row of
+    ``calibration.N_NOISE`` measured values per draw."""
+    m = draw_measures(row_id)
+    w = m["weight"].to_numpy(float)
+    if row_id not in MEASURED:
+        return w, m["value"].to_numpy(float)
+    from flexwing.studies import calibration
+
+    kind, _ = DRAW_MEASURES[row_id]
+    rows = []
+    for d, _, t in _draw_tables(kind, criteria.only_tumbling()):
+        try:
+            # seeded with the draw's index: a draw's samples do not depend on the other draws
+            v = MEASURED[row_id](t, np.random.default_rng([calibration.SEED + 17, d]))
+        except (ValueError, IndexError, ZeroDivisionError):  # too few flying designs
+            v = np.full(calibration.N_NOISE, math.nan)
+        rows.append(np.asarray(v, float))
+    return w, np.array(rows)
+
+
 def band_95(row_id: str) -> tuple[float, float]:
     """The calibrated 95 % band of row ``row_id``'s measure: the weighted 2.5 and 97.5 %
-    quantiles over the flown posterior draws that give it a value, rounded to the digits their
-    bootstrap error supports. ValueError when less than ``bands.MIN_FLYING`` of the posterior
-    weight gives a value."""
+    quantiles over the flown posterior draws that give it a value (:func:`band_values`),
+    rounded to the digits their bootstrap error supports. ValueError when less than
+    ``bands.MIN_FLYING`` of the posterior weight gives a value."""
     from flexwing.studies import bands, calibration
 
-    m = draw_measures(row_id)
-    ok = np.isfinite(m["value"]) & (m["weight"] > 0)
-    share = float(m.loc[ok, "weight"].sum() / m["weight"].sum())
+    w, y = band_values(row_id)
+    ok = np.isfinite(y.reshape(len(w), -1)).all(axis=1) & (w > 0)
+    share = float(w[ok].sum() / w.sum())
     if share < bands.MIN_FLYING:
         raise ValueError(f"row {row_id}: only {share:.0%} of the posterior weight gives its "
                          f"measure a value (needs {bands.MIN_FLYING:.0%})")
-    lo, hi = calibration.rounded_quantiles(m["value"], m["weight"], (0.025, 0.975))
+    lo, hi = calibration.rounded_quantiles(y, w, (0.025, 0.975))
     return float(lo), float(hi)

@@ -70,7 +70,9 @@ without the centre-of-pressure torque (``flexwing.studies.added_mass.REFIT``).
 Posterior-predictive verdicts
 -----------------------------
 For each measurement row (``MEASUREMENT_ROWS``) the predictive quantity of a draw is the model's
-value plus a measurement error of the row's :math:`\sigma` (``ROW_SIGMA``); its 95 % interval
+value plus a measurement error of the row's :math:`\sigma` (``ROW_SIGMA``, ``N_NOISE`` samples
+per draw: :func:`measured`, the one place of that rule, which also takes the Table 1 designs as
+measured for the registry's row on the measured ranges); its 95 % interval
 (weighted 2.5 and 97.5 % quantiles) is "consistent" with the paper when it contains the quoted value
 (or overlaps the quoted range), else "inconsistent at 95 %".
 """
@@ -666,11 +668,21 @@ RANGE_REL_SIGMA = 0.05
 N_NOISE = 100  # measurement-error samples per draw
 
 
-def _interval(y, w, sigma, level, rng):
+def measured(y, sigma: float | None, rng) -> np.ndarray:
+    r"""The one measurement rule of the bands: model values ``y`` as a measurement would give
+    them, ``N_NOISE`` samples each (shape (len(y), N_NOISE)): y plus a normal error of standard
+    deviation ``sigma`` (``ROW_SIGMA`` of the quantity; None: ``RANGE_REL_SIGMA`` of
+    :math:`|y|`, the ranges' and accelerations' error), drawn from the Generator ``rng``.
+    The measured-number rows' intervals and the Table 1 row on the measured ranges
+    (``flexwing.registry.checks.MEASURED``) both use it."""
+    y = np.asarray(y, float)
     z = rng.standard_normal((len(y), N_NOISE))
-    noise = (sigma if sigma is not None else RANGE_REL_SIGMA * np.abs(y)[:, None]) * z
+    return y[:, None] + (sigma if sigma is not None else RANGE_REL_SIGMA * np.abs(y)[:, None]) * z
+
+
+def _interval(y, w, sigma, level, rng):
     a = (1 - level) / 2
-    return weighted_quantile((y[:, None] + noise).ravel(), np.repeat(w, N_NOISE), [a, 1 - a])
+    return weighted_quantile(measured(y, sigma, rng).ravel(), np.repeat(w, N_NOISE), [a, 1 - a])
 
 
 def _check_row(row_id: str) -> str:
@@ -752,24 +764,38 @@ def consistent(row_id: str, stated: tuple[float, float]) -> bool:
     return bool(lo <= stated[1] and stated[0] <= hi)
 
 
-def rounded_quantiles(y, w, levels=(0.025, 0.5, 0.975), seed: int = SEED + 13) -> tuple:
+def quantiles_with_error(y, w, levels=(0.025, 0.5, 0.975), seed: int = SEED + 13) -> tuple:
     """Weighted quantiles ``levels`` of values ``y`` with weights ``w`` (draws with a NaN value
-    or weight 0 left out), each rounded to the decimals its Monte Carlo error supports
-    (:func:`decimals_for` of the largest bootstrap standard deviation over ``N_BOOT``
-    resamples of the draws, seeded): what another machine's run prints the same."""
+    or weight 0 left out) and the Monte Carlo error of each: the standard deviation over
+    ``N_BOOT`` bootstrap resamples of the draws (seeded). ``y`` holds one value per draw, or
+    a row of values per draw (a draw's measured values, :func:`measured`: each weighs
+    1/len(row) of its draw, and a resample takes or leaves a draw with its whole row).
+    Returns (quantiles, errors), two arrays."""
     y, w = np.asarray(y, float), np.asarray(w, float)
-    keep = np.isfinite(y) & (w > 0)
+    y = y[:, None] if y.ndim == 1 else y
+    if y.ndim != 2 or len(y) != len(w):
+        raise ValueError(f"y of shape {y.shape} for {len(w)} weights: one value or one row of "
+                         "values per draw")
+    keep = np.isfinite(y).all(axis=1) & (w > 0)
     if keep.sum() < 2:
         raise ValueError(f"only {int(keep.sum())} draws have a value and a weight; quantiles "
                          "need at least 2")
     y, w = y[keep], w[keep] / w[keep].sum()
-    q = weighted_quantile(y, w, list(levels))
+    n = y.shape[1]
+
+    def quantiles(k):
+        return weighted_quantile(y[k].ravel(), np.repeat(w[k] / w[k].sum() / n, n), list(levels))
+
+    q = quantiles(np.arange(len(y)))
     rng = np.random.default_rng(seed)
-    boot = []
-    for _ in range(N_BOOT):
-        k = rng.integers(0, len(y), len(y))
-        boot.append(weighted_quantile(y[k], w[k] / w[k].sum(), list(levels)))
-    err = np.std(np.array(boot), axis=0)
+    boot = [quantiles(rng.integers(0, len(y), len(y))) for _ in range(N_BOOT)]
+    return np.asarray(q, float), np.std(np.array(boot), axis=0)
+
+
+def rounded_quantiles(y, w, levels=(0.025, 0.5, 0.975), seed: int = SEED + 13) -> tuple:
+    """:func:`quantiles_with_error`, each quantile rounded to the decimals its Monte Carlo
+    error supports (:func:`decimals_for`): what another machine's run prints the same."""
+    q, err = quantiles_with_error(y, w, levels, seed)
     return tuple(round(float(v), decimals_for(float(e))) for v, e in zip(q, err, strict=True))
 
 
