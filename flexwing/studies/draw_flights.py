@@ -18,19 +18,18 @@ release height H = H_glide + d, at the calibration's tolerance (``calibration.RT
 * ``"map"``: the design map of :func:`flexwing.flight.sweeps.map_row` (tips flexible, middle
   thick) on ``MAP_BAND_LAMBDAS`` x ``MAP_BAND_WIDTHS``, under every ``MAP_STRIDE``-th draw.
 
-The named choices of this module are the design map's and the two strides (stated in the
-calibration chapter). The book's map is 15 x 15 designs (225 articulated flights, 144 in the
-built range the rows read); under all 48 draws that is about 10 000 flights, several times the
-calibration's whole budget. The band map keeps, of the built part of ``MAP_GRID``, every other
-value counted down from 1 (1, 0.871, ..., 0.357) on both axes, and on the :math:`W_r/W` axis
-also the smallest (0.293: the design of least moment of inertia, which the rows compare with;
-I depends on :math:`W_r/W` only): 6 x 7 = 42 designs, 35 of them articulated. Its stiffest
-flexible tips are :math:`L_r/L` = 0.871, not the full map's 0.936: with the paper's
-coefficients a 0.936 tip wing flies about 1e-6 of the range short of the rigid one at the best
-:math:`W_r/W`, a few times the band flights' integration noise, so that design could not
-decide the question on any draw. Every ``MAP_STRIDE``-th draw (12 of the 48) flies it, and
-every ``RELEASE_STRIDE``-th the release angles; each band's printed digits come from its own
-bootstrap error over its draws (:func:`flexwing.studies.calibration.rounded_quantiles`).
+The named choices of this module are the design map's and the two strides (stated, with
+their reasons and their computed consequences, in the calibration chapter). The band map: of
+the built part of ``MAP_GRID`` (the values the rows read), every other value counted down
+from 1 on both axes, and on the :math:`W_r/W` axis also the smallest (the design of least
+moment of inertia, which the rows compare with; I depends on :math:`W_r/W` only). It
+therefore leaves out the full map's stiffest flexible tips, the :math:`L_r/L` next below 1:
+there a tip wing's range differs from the rigid wing's by an amount of the order of the band
+flights' integration noise (the chapter computes both), too little for one draw's flights to
+order the two reliably. Every ``MAP_STRIDE``-th draw flies the map and every
+``RELEASE_STRIDE``-th the release angles, to keep the flights inside the calibration's time
+budget; each band's printed digits come from its own bootstrap error over its draws
+(:func:`flexwing.studies.calibration.rounded_quantiles`).
 
 A flight that fails keeps its reason in ``status`` and gives no value: the draw's measure is
 then NaN (a mass search whose bracket does not change sign, a release whose wing does not
@@ -68,9 +67,8 @@ MASS_XTOL = 1e-6
 MAP_BAND_LAMBDAS = MAP_GRID[4::2]
 MAP_BAND_WIDTHS = (MAP_GRID[3],) + MAP_GRID[4::2]
 MAP_STRIDE = 4  # every MAP_STRIDE-th flown draw flies the band map
-#: every RELEASE_STRIDE-th flown draw flies the release angles: the changes they measure are
-#: about 1e-5 at most, below the row's resolution (1e-4, a thousandth of its 10 % bound), at which
-#: the band is printed
+#: every RELEASE_STRIDE-th flown draw flies the release angles (the row's band is printed at
+#: the row's own resolution; the chapter compares the changes the draws measure with it)
 RELEASE_STRIDE = 2
 KINDS = ("release", "mass", "map")
 
