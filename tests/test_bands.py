@@ -381,3 +381,26 @@ def test_quantiles_of_rows_of_samples_resample_whole_draws():
     assert np.allclose(q1, q2) and np.allclose(e1, e2)
     with pytest.raises(ValueError, match="per draw"):
         calibration.quantiles_with_error(np.ones((3, 2)), [1.0, 1.0])
+
+
+def test_band_verdicts_by_root_count_a_root_once():
+    """Rows that restate one root discrepancy are one statement within a sample (as the
+    scorecard counts them); rows of a root on either side of the sample line, or without a
+    root, count apart; a root whose rows disagree is 'mixed'; an unknown root is an error."""
+    from flexwing.registry import claims
+
+    root = sorted(claims.roots())[0]
+    ok, bad = "consistent at 95 %", "inconsistent at 95 %"
+    rows = pd.DataFrame({"id": ["a", "b", "c", "d", "e"],
+                         "root": [root, root, None, root, ""],
+                         "sample": ["out", "out", "out", "in", "out"],
+                         "verdict 95%": [bad, bad, ok, ok, ok]})
+    g = figures_calibration.band_verdicts_by_root(rows)
+    assert len(g) == 4 and sorted(g["sample"]) == ["in", "out", "out", "out"]
+    r = g[(g["sample"] == "out") & (g["statement"] == root)].iloc[0]
+    assert r["rows"] == ["a", "b"] and r["verdict 95%"] == bad
+    assert r["title"] == claims.roots()[root].title
+    mixed = rows.assign(**{"verdict 95%": [bad, ok, ok, ok, ok]})
+    assert "mixed" in set(figures_calibration.band_verdicts_by_root(mixed)["verdict 95%"])
+    with pytest.raises(ValueError, match="not one of"):
+        figures_calibration.band_verdicts_by_root(rows.assign(root=["nope"] * 5))

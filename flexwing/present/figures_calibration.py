@@ -177,3 +177,36 @@ def band_summary(kind: str) -> dict:
                           "shortens the flights" if above > below else
                           "leaves the flights' lengths balanced about the line")
     return out
+
+
+# ------------------------------------------ the band verdicts counted as the scorecard counts
+def band_verdicts_by_root(rows):
+    """The banded measurement rows ``rows`` (of :func:`flexwing.registry.claims.evaluate`, with
+    a column ``sample``: "in" or "out") grouped as the scorecard counts them: within each
+    sample, the rows that restate one root discrepancy (column ``root``,
+    ``flexwing.registry.claims.roots``) are one statement, every other row is one. Columns
+    sample, statement (the root's id, else the row's), title (the root's, else ""), rows (ids),
+    verdict 95% (the rows' common band verdict, or "mixed" when they differ)."""
+    import pandas as pd
+
+    from flexwing.registry import claims
+
+    titles = {k: r.title for k, r in claims.roots().items()}
+    for col in ("id", "root", "sample", "verdict 95%"):
+        if col not in rows:
+            raise ValueError(f"rows lacks column {col!r}; it needs id, root, sample and "
+                             "verdict 95%")
+    out = {}
+    for _, r in rows.iterrows():
+        root = r["root"] if isinstance(r["root"], str) and r["root"] else None
+        if root is not None and root not in titles:
+            raise ValueError(f"row {r['id']}: root = {root!r} is not one of {sorted(titles)}")
+        key = (r["sample"], root or r["id"])
+        g = out.setdefault(key, {"sample": r["sample"], "statement": root or r["id"],
+                                 "title": titles.get(root, ""), "rows": [], "verdicts": set()})
+        g["rows"].append(r["id"])
+        g["verdicts"].add(r["verdict 95%"])
+    return pd.DataFrame([{"sample": g["sample"], "statement": g["statement"],
+                          "title": g["title"], "rows": g["rows"],
+                          "verdict 95%": (next(iter(g["verdicts"])) if len(g["verdicts"]) == 1
+                                          else "mixed")} for g in out.values()])
