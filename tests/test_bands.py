@@ -372,13 +372,17 @@ def test_ranges_all_band_takes_the_designs_as_measured():
 
 
 def test_quantiles_of_rows_of_samples_resample_whole_draws():
-    """A draw's row of measured values weighs as one draw: quantiles of equal rows are those
-    of one value per draw, and a single column gives rounded_quantiles' old result."""
+    """A draw's row of measured values weighs as one draw and a bootstrap resample takes or
+    leaves it whole: draws that all hold the same row of samples give ends with no error
+    (resampling single samples would give them one); one column is one value per draw."""
     rng = np.random.default_rng(5)
     y, w = rng.normal(size=30), rng.uniform(0.5, 1.0, 30)
     q1, e1 = calibration.quantiles_with_error(y, w)
-    q2, e2 = calibration.quantiles_with_error(np.repeat(y[:, None], 4, axis=1), w)
-    assert np.allclose(q1, q2) and np.allclose(e1, e2)
+    q2, e2 = calibration.quantiles_with_error(y[:, None], w)
+    assert np.array_equal(q1, q2) and np.array_equal(e1, e2) and (e1 > 0).all()
+    same = np.tile(rng.normal(size=calibration.N_NOISE), (30, 1))
+    q3, e3 = calibration.quantiles_with_error(same, np.ones(30))
+    assert np.allclose(e3, 0.0) and q3[0] < q3[1] < q3[2]
     with pytest.raises(ValueError, match="per draw"):
         calibration.quantiles_with_error(np.ones((3, 2)), [1.0, 1.0])
 
@@ -404,3 +408,32 @@ def test_band_verdicts_by_root_count_a_root_once():
     assert "mixed" in set(figures_calibration.band_verdicts_by_root(mixed)["verdict 95%"])
     with pytest.raises(ValueError, match="not one of"):
         figures_calibration.band_verdicts_by_root(rows.assign(root=["nope"] * 5))
+
+
+def test_strides_leave_the_trend_verdicts():
+    """Flying every 2nd or 4th draw (the strides of the Table 1, release and map bands) leaves
+    the band verdict of every trend row where all draws put it, on the bands flown under
+    every draw (the calibration chapter's claim)."""
+    v = figures_calibration.stride_verdicts()
+    assert set(v["stride"]) == {1, *figures_calibration.strides()} and {2, 4} <= set(v["stride"])
+    base = v[v["stride"] == 1].set_index("row")["verdict"]
+    assert len(base) == sum(k in KINDS for k, _ in checks.DRAW_MEASURES.values())
+    for s, g in v[v["stride"] > 1].groupby("stride"):
+        changed = g.set_index("row")["verdict"].ne(base)
+        assert not changed.any(), (s, list(changed[changed].index))
+
+
+def test_stride_effect_reads_the_bands_it_strides():
+    """The stride check's full band ends are the figures' bands, and a strided end's shift is
+    its move in its own bootstrap errors."""
+    e = figures_calibration.stride_effect()
+    b = bands.band("chordwise", "range").set_index(["family", "ratio"])
+    row = e[(e["band"] == "chordwise range, thick_edges 0.5") & (e["stride"] == 2)]
+    assert list(row["end"]) == ["low", "high"]
+    assert row["full"].tolist() == pytest.approx(
+        [b.loc[("thick_edges", 0.5), "low"], b.loc[("thick_edges", 0.5), "high"]], rel=1e-12)
+    ok = e[(e["error"] > 0)]
+    assert np.allclose(ok["shift"], (ok["strided"] - ok["full"]).abs() / ok["error"])
+    t = figures_calibration.stride_table(e)
+    assert list(t["band ends"]) == [int((e["stride"] == s).sum())
+                                    for s in figures_calibration.strides()]

@@ -210,3 +210,133 @@ def band_verdicts_by_root(rows):
                           "title": g["title"], "rows": g["rows"],
                           "verdict 95%": (next(iter(g["verdicts"])) if len(g["verdicts"]) == 1
                                           else "mixed")} for g in out.values()])
+
+
+# ------------------------------------------------------------- what the strides do to a band
+#: The strides whose effect :func:`stride_effect` measures: those of the strided band flights
+#: (``bands.TABLE1_STRIDE``, ``draw_flights.RELEASE_STRIDE`` and ``MAP_STRIDE``).
+def strides() -> tuple[int, ...]:
+    from flexwing.studies import bands, draw_flights
+
+    return tuple(sorted({bands.TABLE1_STRIDE, draw_flights.RELEASE_STRIDE,
+                         draw_flights.MAP_STRIDE}))
+
+
+def stride_effect() -> object:
+    """What flying only every s-th draw does to a band, measured without new flights on the
+    bands flown under every draw (``bands.flights``, spanwise and chordwise): each design's
+    band of each quantity (``bands.COLUMNS``, where at least ``bands.MIN_FLYING`` of the
+    weight flies it), taken again over every s-th of the same draws (s of :func:`strides`, the
+    draws in the order the strided studies take them). One row per band end and stride:
+    band, end ("low" or "high"), stride, full (the end over every draw), strided (over every
+    s-th), error (the strided end's bootstrap standard deviation,
+    ``calibration.quantiles_with_error``: the error its printed digits would come from) and
+    shift (|strided - full| / error; 0 where both agree exactly)."""
+    import pandas as pd
+
+    from flexwing.studies import bands
+
+    order = sorted(bands._draws()["draw"])
+    out = []
+    for kind in ("spanwise", "chordwise"):
+        fl = bands.flights(kind)
+        wide = fl.set_index(["draw", "family", "ratio"])  # one flight per draw and design
+        w = wide["weight"].unstack(["family", "ratio"]).reindex(order).fillna(0.0)
+        for col in bands.COLUMNS[kind]:
+            v = wide[col].unstack(["family", "ratio"]).reindex(order)
+            for key in v.columns:
+                y, ws = v[key].to_numpy(float), w[key].to_numpy(float)
+                ok = np.isfinite(y) & (ws > 0)
+                if ok.sum() < 2 or ws[ok].sum() < bands.MIN_FLYING * w.max(axis=1).sum():
+                    continue  # no band: too little of the weight flies it
+                full = cal.weighted_quantile(y, ws, [0.025, 0.975])
+                for s in strides():
+                    if (np.isfinite(y[::s]) & (ws[::s] > 0)).sum() < 2:
+                        continue
+                    q, e = cal.quantiles_with_error(y[::s], ws[::s], (0.025, 0.975))
+                    for i, end in enumerate(("low", "high")):
+                        d = abs(q[i] - full[i])
+                        out.append({"band": f"{kind} {col}, {key[0]} {key[1]:g}", "end": end,
+                                    "stride": s, "full": full[i], "strided": q[i],
+                                    "error": e[i], "shift": 0.0 if d == 0 else
+                                    (d / e[i] if e[i] > 0 else math.inf)})
+    return pd.DataFrame(out)
+
+
+def stride_verdicts() -> object:
+    """The band verdict of each trend row of :func:`stride_effect` (``claims.verdict_95`` of
+    its band recorded as the registry records it: ``calibration.rounded_quantiles``, then
+    ``claims._band_end``) over every draw and over every s-th draw (s of :func:`strides`):
+    columns row, stride, low, high, verdict."""
+    import pandas as pd
+
+    from flexwing.registry import checks, claims
+    from flexwing.studies import bands
+
+    order = sorted(bands._draws()["draw"])
+    out = []
+    for row, (kind, _) in checks.DRAW_MEASURES.items():
+        if kind not in ("spanwise", "chordwise"):
+            continue
+        c = claims.get(row)
+        m = checks.draw_measures(row).set_index("draw").reindex(order)
+        y, w = m["value"].to_numpy(float), m["weight"].fillna(0.0).to_numpy(float)
+        for s in (1, *strides()):
+            lo, hi = cal.rounded_quantiles(y[::s], w[::s], (0.025, 0.975))
+            b = (claims._band_end(c, float(lo)), claims._band_end(c, float(hi)))
+            out.append({"row": row, "stride": s, "low": b[0], "high": b[1],
+                        "verdict": claims.verdict_95(c, b)})
+    return pd.DataFrame(out)
+
+
+def _over(x: float) -> str:
+    """A lower bound of ``x`` >= 1 at one significant digit, in words ("over 100" for 114):
+    what the chapter can print of a number whose last digits are not stable."""
+    floor = 10 ** math.floor(math.log10(x))
+    return f"over {math.floor(x / floor) * floor:g}"
+
+
+def stride_words(effect=None) -> dict:
+    """The chapter's words on :func:`stride_effect`: "largest" (the largest move over every
+    stride, as a bound: "more than 100 errors") and "often" (how the share of ends that move by
+    more than two errors compares with the share a correct error would give, at the stride
+    where it comes closest: "more than 10 times as often", or "no more often")."""
+    from scipy.stats import norm
+
+    e = stride_effect() if effect is None else effect
+    ratios = []
+    for s in strides():
+        t = e[e["stride"] == s]
+        ratios.append(float((t["shift"] > 2).mean()) / (2 * norm.cdf(-2 / math.sqrt(1 - 1 / s))))
+    r = min(ratios)
+    top = float(e["shift"].max())
+    return {"largest": (_over(top).replace("over", "more than") + " errors" if top >= 1
+                        else "less than one error"),
+            "often": (_over(r).replace("over", "more than") + " times as often" if r >= 2
+                      else "about as often" if r >= 0.5 else "less often")}
+
+
+def stride_table(effect=None) -> object:
+    r"""The chapter's summary of :func:`stride_effect`: per stride, the number of band ends, the
+    share that moves by more than one and more than two of their bootstrap errors, the share a
+    correct error would give, and the largest move (in those errors). A correct error: the
+    end over every s-th draw differs from the end over all n draws, of which they are a part,
+    by a normal error of variance :math:`\sigma_s^2 (1 - 1/s)`, :math:`\sigma_s` the strided
+    end's error (a quantile's variance falls as one over the number of draws), so it moves by
+    more than k errors with probability :math:`2\Phi(-k/\sqrt{1 - 1/s})`."""
+    import pandas as pd
+    from scipy.stats import norm
+
+    e = stride_effect() if effect is None else effect
+    out = []
+    for s in strides():
+        t = e[e["stride"] == s]
+        sd = math.sqrt(1 - 1 / s)
+        top = float(t["shift"].max())
+        out.append({"draws": f"every {s}{'nd' if s == 2 else 'th'}", "band ends": len(t),
+                    "> 1 error: moved": f"{100 * float((t['shift'] > 1).mean()):.0f} %",
+                    "> 1 error: expected": f"{100 * 2 * norm.cdf(-1 / sd):.0f} %",
+                    "> 2 errors: moved": f"{100 * float((t['shift'] > 2).mean()):.0f} %",
+                    "> 2 errors: expected": f"{100 * 2 * norm.cdf(-2 / sd):.1f} %",
+                    "largest move": f"{_over(top)} errors" if top >= 1 else "under 1 error"})
+    return pd.DataFrame(out)
