@@ -437,3 +437,24 @@ def test_stride_effect_reads_the_bands_it_strides():
     t = figures_calibration.stride_table(e)
     assert list(t["band ends"]) == [int((e["stride"] == s).sum())
                                     for s in figures_calibration.strides()]
+
+
+def test_trend_bands_carry_the_error_of_their_ends():
+    """A trend row's band comes with the bootstrap error of its ends (checks.Band), recorded
+    as rounded_quantiles rounds them, and the chapters print the figures' and the trend
+    tables' bands with that error, at the digits it supports."""
+    from flexwing.present.scorecard import ends_text
+
+    b = checks.band_95("chord.edges_worse")
+    w, y = checks.band_values("chord.edges_worse")
+    assert tuple(b) == calibration.rounded_quantiles(y, w, (0.025, 0.975))
+    q, e = calibration.quantiles_with_error(y, w, (0.025, 0.975))
+    assert b.error == float(np.max(e)) > 0 and b.unrounded == pytest.approx(tuple(q))
+    assert ends_text(0.91892, 1.0529, 0.0152, " m") == "0.92 to 1.05 m (ends ± 0.02 m)"
+    assert ends_text(0.0, 0.0, 0.0) is None and ends_text(1.0, 2.0, None) is None
+    for kind in KINDS:
+        s = figures_calibration.band_summary(kind)
+        assert s["control_text"].endswith(" m)") and "(ends ± " in s["control_text"]
+        t = figures_calibration.band_trend_table(kind)
+        col = t["calibrated band of the measure"]
+        assert col[col != "(a sign)"].str.contains("ends ±").all()

@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from flexwing.present.figures import QUOTED_STYLE, figure, legend_below
+from flexwing.present.scorecard import ends_text
 from flexwing.studies import calibration as cal
 
 #: The coefficients in words, for axis labels.
@@ -116,7 +117,9 @@ OUTCOMES = ("holds across the band", "uncertain at 95 %", "reversed across the b
 def band_trend_table(kind: str):
     """The trend verdicts of the ``kind`` ("spanwise" or "chordwise") figure under the
     calibrated model's band (:func:`flexwing.registry.checks.band_trends`), as the chapters
-    show them: the measure's band at two decimals (48 draws do not support a third)."""
+    show them: the measure's band with the bootstrap error of its ends, at the digits that
+    error supports (``flexwing.present.scorecard.ends_text``; two decimals for a band every
+    draw gives alike)."""
     import pandas as pd
 
     from flexwing.registry import checks
@@ -127,8 +130,11 @@ def band_trend_table(kind: str):
     t = t[t["kind"] == kind]
 
     def rng(r):
-        return ("(a sign)" if not math.isfinite(r["low"]) else
-                f"{r['low']:.2f} to {r['high']:.2f}")
+        if not math.isfinite(r["low"]):
+            return "(a sign)"
+        err = max(r["low error"], r["high error"])
+        return (ends_text(r["low"], r["high"], err)  # at the digits its error supports
+                or f"{r['low']:.2f} to {r['high']:.2f}")
 
     return pd.DataFrame({
         "statement": t["statement"], "row": [f"`{r}`" for r in t["row"]],
@@ -165,6 +171,13 @@ def band_summary(kind: str) -> dict:
     k = int(np.nanargmax(w))
     out.update(widest_family=str(rb["family"].iloc[k]), widest_ratio=float(rb["ratio"].iloc[k]),
                widest_low=float(rb["low"].iloc[k]), widest_high=float(rb["high"].iloc[k]))
+    # the two bands the chapters print, with the bootstrap error of their ends
+    for name, fam, r in (("control", c["family"], c["ratio"]),
+                         ("widest", out["widest_family"], out["widest_ratio"])):
+        g = fl[(fl["family"] == fam) & np.isclose(fl["ratio"], r)]
+        q, e = cal.quantiles_with_error(g["range"], g["weight"], (0.025, 0.975))
+        out[f"{name}_text"] = (ends_text(q[0], q[1], float(np.max(e)), " m")
+                               or f"{q[0]:.3g} to {q[1]:.3g} m")
     for o in OUTCOMES:
         out[o] = int((t["outcome"] == o).sum())
     for col in bands.COLUMNS[kind]:

@@ -542,13 +542,21 @@ def predictive_band_text(row_id: str, unit: str = "") -> str | None:
     if row_id not in cal.MEASUREMENT_ROWS:
         return None
     lo, hi = cal.predictive_interval(row_id)
-    err = cal.interval_error(row_id)
-    if not (err > 0 and math.isfinite(err)):
+    return ends_text(lo, hi, cal.interval_error(row_id), unit)
+
+
+def ends_text(lo: float, hi: float, err: float | None, unit: str = "",
+              sep: str = " to ") -> str | None:
+    """A band's ends as printed with their bootstrap error ``err``: at the decimal of the
+    error rounded up to one significant digit, followed by it: "0.6 to 1.5 g (ends ± 0.2 g)".
+    None when the error is not a positive number (an end every draw gives alike, or a band
+    without an error)."""
+    if err is None or not (err > 0 and math.isfinite(err)):
         return None
     d = -math.floor(math.log10(err))
     e = math.ceil(round(err * 10**d, 9)) / 10**d  # one significant digit, rounded up
     d = max(0, -math.floor(math.log10(e)))  # 0.95 rounds up to 1
-    return f"{lo:.{d}f} to {hi:.{d}f}{unit} (ends ± {e:.{d}f}{unit})"
+    return f"{lo:.{d}f}{sep}{hi:.{d}f}{unit} (ends ± {e:.{d}f}{unit})"
 
 
 def band_words(row) -> str:
@@ -592,7 +600,7 @@ _FOLDED = {"id", "role", "origin", "section", "where", "quote", "paper", "unit",
            "computed by", "note", "part", "kind", "root", "measure", "compare", "threshold",
            "threshold source", "verdict at half", "verdict at double", "paper's model",
            "paper's model quote", "readings", "valid", "valid reason", "requires", "pi95 low",
-           "pi95 high"}
+           "pi95 high", "pi95 error", "pi95 unrounded"}
 
 #: Verdict -> CSS class suffix of its badge (colours meeting WCAG AA in flexwing.css).
 def _slug(v: str) -> str:

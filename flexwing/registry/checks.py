@@ -1020,7 +1020,8 @@ def band_trends(model: str = "rigid") -> pd.DataFrame:
     share of the flown draws whose own measure gives the paper-coefficient verdict, and the
     measure's weighted 2.5 / 50 / 97.5 % quantiles over the draws (a draw with no flying
     design of the family has no measure and counts with the share that does not; a sign
-    measure has no quantiles). ``outcome``:
+    measure has no quantiles), with the bootstrap error of the 2.5 and 97.5 % ends ("low
+    error", "high error": ``calibration.quantiles_with_error``). ``outcome``:
     "holds across the band" (share >= 97.5 %), "reversed across the band" (<= 2.5 %), else
     "uncertain at 95 %"."""
     from flexwing.studies import bands, calibration
@@ -1043,10 +1044,14 @@ def band_trends(model: str = "rigid") -> pd.DataFrame:
         share = float(ws[same].sum())
         q = ([math.nan] * 3 if row_id in _SIGN_ROWS else
              calibration.weighted_quantile(vals, ws, [0.025, 0.5, 0.975]))
+        # the bootstrap error of the band's ends (the digits they can be printed with)
+        err = ([math.nan] * 2 if row_id in _SIGN_ROWS or np.isfinite(vals).sum() < 2 else
+               calibration.quantiles_with_error(vals, ws, (0.025, 0.975))[1])
         rows.append({"kind": kind, "statement": text, "row": row_id,
                      "measure, paper's coefficients": paper_value, "verdict, paper's coefficients":
                      "holds" if paper_ok else "fails",
                      "low": float(q[0]), "median": float(q[1]), "high": float(q[2]),
+                     "low error": float(err[0]), "high error": float(err[1]),
                      "share with the same verdict": share,
                      "outcome": "holds across the band" if share >= BAND_HOLDS else
                      ("reversed across the band" if share <= 1 - BAND_HOLDS
@@ -1292,6 +1297,23 @@ def draw_measures(row_id: str) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+class Band(tuple):
+    """A band as a row's ``predictive`` expression gives it: its recorded ends (low, high),
+    the ends before rounding (``unrounded``) and, as ``error``, their bootstrap error (the
+    larger standard deviation of the two), from which the recorded digits come and which the
+    chapters print beside the ends."""
+
+    def __new__(cls, low: float, high: float, error: float, unrounded=None):
+        band = super().__new__(cls, (float(low), float(high)))
+        band.error = float(error)
+        band.unrounded = (band[0], band[1]) if unrounded is None else (
+            float(unrounded[0]), float(unrounded[1]))
+        return band
+
+    def __reduce__(self):  # pickled as what it is, with its error
+        return (Band, (self[0], self[1], self.error, self.unrounded))
+
+
 def band_values(row_id: str) -> tuple[np.ndarray, np.ndarray]:
     """(weights, values) the band of row ``row_id`` is taken over, one per flown draw: the
     row's measure (:func:`draw_measures`), or for a ``MEASURED`` row a row of
@@ -1314,10 +1336,11 @@ def band_values(row_id: str) -> tuple[np.ndarray, np.ndarray]:
     return w, np.array(rows)
 
 
-def band_95(row_id: str) -> tuple[float, float]:
+def band_95(row_id: str) -> Band:
     """The calibrated 95 % band of row ``row_id``'s measure: the weighted 2.5 and 97.5 %
     quantiles over the flown posterior draws that give it a value (:func:`band_values`),
-    rounded to the digits their bootstrap error supports. ValueError when less than
+    rounded to the digits their bootstrap error supports (a :class:`Band`, with that error).
+    ValueError when less than
     ``bands.MIN_FLYING`` of the posterior weight gives a value."""
     from flexwing.studies import bands, calibration
 
@@ -1327,5 +1350,8 @@ def band_95(row_id: str) -> tuple[float, float]:
     if share < bands.MIN_FLYING:
         raise ValueError(f"row {row_id}: only {share:.0%} of the posterior weight gives its "
                          f"measure a value (needs {bands.MIN_FLYING:.0%})")
-    lo, hi = calibration.rounded_quantiles(y, w, (0.025, 0.975))
-    return float(lo), float(hi)
+    q, err = calibration.quantiles_with_error(y, w, (0.025, 0.975))
+    # rounded as calibration.rounded_quantiles rounds them
+    lo, hi = (round(float(v), calibration.decimals_for(float(e)))
+              for v, e in zip(q, err, strict=True))
+    return Band(lo, hi, float(np.max(err)), q)

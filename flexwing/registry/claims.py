@@ -636,10 +636,20 @@ def is_valid(c: Claim) -> bool | None:
 
 def predictive(c: Claim) -> tuple[float, float] | None:
     """The calibrated model's 95 % band (low, high) for a measurement row, when given."""
+    band = predictive_with_error(c)
+    return None if band is None else band[:2]
+
+
+def predictive_with_error(c: Claim) -> tuple | None:
+    """:func:`predictive`, then the bootstrap error of the band's ends and the ends before
+    rounding (``error`` and ``unrounded`` of a ``checks.Band``; None when the expression gives
+    none), or None for a row without a band."""
     if c.predictive is None:
         return None
-    lo, hi = _eval(c.predictive)
-    return _band_end(c, float(lo)), _band_end(c, float(hi))
+    band = _eval(c.predictive)
+    lo, hi = band
+    return (_band_end(c, float(lo)), _band_end(c, float(hi)), getattr(band, "error", None),
+            getattr(band, "unrounded", None))
 
 
 def _band_end(c: Claim, v: float) -> float:
@@ -911,7 +921,7 @@ def _row(c: Claim) -> dict:
     sens_text = read_text = post_text = ""
     v95 = band_text = ""
     val = meas = valid = None
-    pi = None
+    pi = pi_err = None
     tumb = None
     at = {}
     try:
@@ -925,7 +935,8 @@ def _row(c: Claim) -> dict:
         sens_text = _choices_text(sensitivity(c), c)
         post_text = "; ".join(f"{k}: {_sig(v)}" for k, v in (posterior(c) or {}).items())
         read_text = _choices_text(reads, c)
-        pi = predictive(c)
+        band = predictive_with_error(c)
+        pi, pi_err = (None, None) if band is None else (band[:2], band[2:])
         v95, band_text = band_validity(c, pi, tumb)
         err = ""
     except Exception as exc:  # reported in the table; the test suite fails on it
@@ -945,6 +956,9 @@ def _row(c: Claim) -> dict:
                                   if t),
         "tumbling only": _tumbling_cell(c, tumb), "requires": c.requires,
         "pi95 low": None if pi is None else pi[0], "pi95 high": None if pi is None else pi[1],
+        # the band's bootstrap error and its ends before rounding (the chapters print them)
+        "pi95 error": None if pi_err is None else pi_err[0],
+        "pi95 unrounded": None if pi_err is None else pi_err[1],
         "tolerance": c.tolerance_text() if c.role != "setting" else "",
         "tol_reason": c.tol_reason, "sensitivity": sens_text, "posterior": post_text,
         "audit": c.audit, "computed by": c.compute or "", "note": err or c.note,
