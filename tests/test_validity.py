@@ -197,9 +197,8 @@ def test_no_band_verdict_rests_on_non_tumbling_flights(score, monkeypatch):
 def test_band_rule_can_fail(monkeypatch):
     """The band's validity rule on a made-up band: a band that meets the paper's bound only
     with the draws' non-tumbling flights is outside the model's validity; one the tumbling
-    flights leave where it was keeps its verdict; a row that reads no flights is not tested."""
+    flights leave where it was keeps its verdict."""
     c = claims.get("span.flapping")  # "> 0.3 mm"
-    reads = {"moved": False}  # a row that reads flights (tumbling_validity's finding)
     band = (0.2, 0.5)
 
     def shrinks(row):
@@ -211,13 +210,43 @@ def test_band_rule_can_fail(monkeypatch):
         return band
 
     monkeypatch.setattr(claims, "predictive", shrinks)
-    v, text = claims.band_validity(c, band, reads)
+    v, text = claims.band_validity(c, band)
     assert v == claims.OUTSIDE and "0 to 0.1 (inconsistent at 95 %)" in text
-    assert claims.band_validity(c, band, None) == ("consistent at 95 %", "")
     monkeypatch.setattr(claims, "predictive", none_left)
-    assert claims.band_validity(c, band, reads)[0] == claims.OUTSIDE
+    assert claims.band_validity(c, band)[0] == claims.OUTSIDE
     monkeypatch.setattr(claims, "predictive", lambda row: band)
-    assert claims.band_validity(c, band, reads) == ("consistent at 95 %", "")
+    assert claims.band_validity(c, band) == ("consistent at 95 %", "")
+
+
+def test_tip_wing_rows_follow_the_band_validity_rule(monkeypatch):
+    """The measured numbers of the L_r/L = 0.75 tip wing (its angle and ranges) are under the
+    rule of the band flights: inside the tumbling-only switch the draws whose tip wing does not
+    tumble leave its interval, the control's rows are untouched, and a made-up posterior on
+    which no tip wing tumbles leaves nothing to judge."""
+    from flexwing.studies import calibration
+
+    tips, ctrl = "flight.tips075.range", "flight.control.range"
+    every = checks.predictive_95(tips), checks.predictive_95(ctrl)
+    assert every == (calibration.predictive_95(tips), calibration.predictive_95(ctrl))
+    pred = calibration.predictive()
+    fake = pred.copy()
+    long_ = fake["tips_range"] >= fake.loc[fake["weight"] > 0, "tips_range"].median()
+    fake["tips_half_turns"] = np.where(long_, 1.0, fake["tips_half_turns"])  # long ones stop
+    monkeypatch.setattr(calibration, "predictive", lambda: fake)
+    calibration._column_error.cache_clear()
+    try:
+        assert not checks.tip_wing_tumbles()[long_.to_numpy()].any()
+        assert checks.predictive_95(tips) == every[0]  # outside the switch: as before
+        with criteria.tumbling_only():
+            lo, hi = checks.predictive_95(tips)
+            assert checks.predictive_95(ctrl) == every[1]
+        assert hi < every[0][1]  # the longest tip-wing flights left out
+        fake["tips_half_turns"] = 0.0
+        with criteria.tumbling_only(), pytest.raises(ValueError, match="nothing left"):
+            checks.predictive_95(tips)
+    finally:
+        monkeypatch.undo()
+        calibration._column_error.cache_clear()
 
 
 def test_draw_tables_mark_non_tumbling_flights(monkeypatch):

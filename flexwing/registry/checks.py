@@ -1314,6 +1314,34 @@ class Band(tuple):
         return (Band, (self[0], self[1], self.error, self.unrounded))
 
 
+def tip_wing_tumbles() -> np.ndarray:
+    """For each draw of ``calibration.predictive``: whether its :math:`L_r/L = 0.75` tip wing
+    tumbles on its flight from H (``criteria.tumbles`` of its half-turns), the test
+    :func:`_mark_non_tumbling` applies to the band grids' spanwise flights."""
+    from flexwing.studies import calibration
+
+    pred = calibration.predictive()
+    return criteria.tumbles(pred["status"], pred["tips_half_turns"])
+
+
+def predictive_95(row_id: str) -> Band:
+    """The recorded 95 % predictive interval of a measured number
+    (``calibration.predictive_95``, a :class:`Band` with ``calibration.interval_error``)
+    under the validity rule of every band: inside
+    ``criteria.tumbling_only`` the tip wing's rows (``calibration.TIP_COLUMNS``) leave out the
+    draws whose tip wing does not tumble (:func:`tip_wing_tumbles`), as the band grids'
+    spanwise flights are left out (:func:`_mark_non_tumbling`); ValueError when none is
+    left."""
+    from flexwing.studies import calibration
+
+    col = calibration._check_row(row_id)
+    keep = (tip_wing_tumbles() if criteria.only_tumbling() and col in calibration.TIP_COLUMNS
+            else None)
+    return Band(*calibration.predictive_95(row_id, keep=keep),
+                calibration.interval_error(row_id, keep),
+                calibration.predictive_interval(row_id, keep=keep))
+
+
 def band_values(row_id: str) -> tuple[np.ndarray, np.ndarray]:
     """(weights, values) the band of row ``row_id`` is taken over, one per flown draw: the
     row's measure (:func:`draw_measures`), or for a ``MEASURED`` row a row of

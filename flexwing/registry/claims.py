@@ -54,10 +54,10 @@ The rows live in ``data/claims.toml``, one ``[[claim]]`` table each::
                (``valid_reason`` says what is checked); else "outside the model's validity"
     predictive optional expression returning (low, high): the calibrated model's 95 % band for a
                measurement row (written to the scorecard's pi95 columns): the predictive
-               interval of a measured number (``studies.calibration.predictive_95``), or the band
+               interval of a measured number (``checks.predictive_95``), or the band
                of a trend or comparison over the posterior draws' flights
                (``checks.band_95``); judged by the one rule of :func:`verdict_95`, under the
-               validity rule (:func:`band_validity`) when the row reads spanwise flights
+               validity rule (:func:`band_validity`)
     predictive_claim  optional expression returning (low, high): the values the paper's
                statement allows in the band's quantity, for a row whose band is of its
                ``measure`` rather than its value (a sign claim banded by its counter-step)
@@ -882,21 +882,18 @@ def judge(c: Claim) -> dict:
             "factor": f, "at": at}
 
 
-def band_validity(c: Claim, pi: tuple[float, float] | None,
-                  tumb: dict | None) -> tuple[str, str]:
+def band_validity(c: Claim, pi: tuple[float, float] | None) -> tuple[str, str]:
     """The second verdict (:func:`verdict_95` of the band ``pi``) under the validity rule
-    (``criteria.OUTSIDE_RULE``), the same rule as the point verdict's
-    (:func:`tumbling_validity`, whose finding ``tumb`` says whether the row reads flights): the
-    band is computed again inside ``criteria.tumbling_only``, where the posterior draws'
-    spanwise flights that do not tumble are marked as not flying
-    (``checks.draw_measures``); a band verdict that changes there, or that has nothing left to
+    (``criteria.OUTSIDE_RULE``, the point verdict's: :func:`tumbling_validity`). Every band is
+    computed again inside ``criteria.tumbling_only``, where the posterior draws' articulated
+    flights that do not tumble are left out: the band grids' spanwise flights
+    (``checks.draw_measures``) and the tip wing of the measured numbers'
+    (``checks.predictive_95``); a band verdict that changes there, or that has nothing left to
     judge, is "outside the model's validity". Returns (verdict 95%, the finding in words: ""
     when the non-tumbling flights do not move the band)."""
     if pi is None:
         return "", ""
     v = verdict_95(c, pi)
-    if tumb is None:  # the row reads no flights
-        return v, ""
     with criteria.tumbling_only():
         try:
             pt = predictive(c)
@@ -937,7 +934,7 @@ def _row(c: Claim) -> dict:
         read_text = _choices_text(reads, c)
         band = predictive_with_error(c)
         pi, pi_err = (None, None) if band is None else (band[:2], band[2:])
-        v95, band_text = band_validity(c, pi, tumb)
+        v95, band_text = band_validity(c, pi)
         err = ""
     except Exception as exc:  # reported in the table; the test suite fails on it
         val, v, f, err = None, "error", None, f"{type(exc).__name__}: {exc}"

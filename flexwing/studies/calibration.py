@@ -692,13 +692,35 @@ def _check_row(row_id: str) -> str:
     return MEASUREMENT_ROWS[row_id]
 
 
-def predictive_interval(row_id: str, level: float = 0.95) -> tuple[float, float]:
+#: The columns of :func:`predictive` read off the :math:`L_r/L = 0.75` tip wing's flight (an
+#: articulated wing): the validity rule's tumbling test applies to them as to the band grids'
+#: spanwise flights (``flexwing.registry.checks.predictive_95`` passes ``keep``).
+TIP_COLUMNS = ("tips_beta", "tips_range", "tips_range_loo", "gain")
+
+
+def _weights(df: pd.DataFrame, keep) -> np.ndarray:
+    """The draws' weights, those outside ``keep`` (a bool per draw; None: all) set to 0 and
+    the rest renormalised; ValueError when no weight is left."""
+    w = df["weight"].to_numpy(float)
+    if keep is None:
+        return w
+    keep = np.asarray(keep, bool)
+    if keep.shape != w.shape:
+        raise ValueError(f"keep has {keep.size} entries for {len(w)} draws; one bool per draw")
+    w = np.where(keep, w, 0.0)
+    if not w.sum() > 0:
+        raise ValueError("keep leaves no draw with a weight: nothing left to judge")
+    return w / w.sum()
+
+
+def predictive_interval(row_id: str, level: float = 0.95, keep=None) -> tuple[float, float]:
     """The 95 % posterior-predictive interval of the measurement of row ``row_id``: the
-    model's value over the flown draws (importance weights) plus the row's measurement error."""
+    model's value over the flown draws (importance weights) plus the row's measurement error.
+    ``keep``: a bool per draw of :func:`predictive`, the draws left out weigh 0."""
     col = _check_row(row_id)
     validate.real("level", level, 0.0, 1.0, lo_open=True, hi_open=True)
     df = predictive()
-    y, w = df[col].to_numpy(float), df["weight"].to_numpy(float)
+    y, w = df[col].to_numpy(float), _weights(df, keep)
     lo, hi = _interval(y, w, ROW_SIGMA.get(col), level, np.random.default_rng(SEED + 7))
     return float(lo), float(hi)
 
@@ -706,16 +728,18 @@ def predictive_interval(row_id: str, level: float = 0.95) -> tuple[float, float]
 N_BOOT = 50  # bootstrap resamples of the flown draws
 
 
-def interval_error(row_id: str) -> float:
+def interval_error(row_id: str, keep=None) -> float:
     """Monte Carlo error (standard deviation) of the interval's end points: the draws are
-    resampled with replacement (``N_BOOT`` times, seeded). Sets the digits it is printed with."""
-    return _column_error(_check_row(row_id))
+    resampled with replacement (``N_BOOT`` times, seeded). Sets the digits it is printed with.
+    ``keep`` as in :func:`predictive_interval`."""
+    return _column_error(_check_row(row_id),
+                         None if keep is None else tuple(bool(k) for k in keep))
 
 
 @functools.cache
-def _column_error(col: str) -> float:
+def _column_error(col: str, keep: tuple | None = None) -> float:
     df = predictive()
-    y, w = df[col].to_numpy(float), df["weight"].to_numpy(float)
+    y, w = df[col].to_numpy(float), _weights(df, keep)
     rng = np.random.default_rng(SEED + 11)
     ends = []
     for _ in range(N_BOOT):
@@ -733,11 +757,11 @@ def decimals_for(error: float) -> int:
     return max(0, math.floor(-math.log10(2 * error)))
 
 
-def predictive_95(row_id: str) -> tuple[float, float]:
+def predictive_95(row_id: str, keep=None) -> tuple[float, float]:
     """:func:`predictive_interval` rounded to the decimals its Monte Carlo error supports (what
-    the registry records, so that every machine records the same)."""
-    lo, hi = predictive_interval(row_id)
-    d = decimals_for(interval_error(row_id))
+    the registry records, so that every machine records the same); ``keep`` as there."""
+    lo, hi = predictive_interval(row_id, keep=keep)
+    d = decimals_for(interval_error(row_id, keep))
     return round(lo, d), round(hi, d)
 
 
