@@ -1248,7 +1248,7 @@ def _draw_tables(kind: str, tumbling_only: bool = False) -> tuple:
     or "table1": :func:`_table1_band_flights`, or a kind of ``studies.draw_flights.KINDS``: that
     table of ``studies.draw_flights.flights``), one table per flown draw; spanwise, with the
     draw's L_r/L = 0.75 tip wing of ``calibration.predictive`` added. ``tumbling_only``: the
-    spanwise flights that do not tumble marked as not flying (:func:`_mark_non_tumbling`).
+    spanwise flights that do not tumble marked as not flying (``_mark_non_tumbling``).
     The spanwise and chordwise tables hold the flown designs only; a Table 1 table holds every
     design (its rows count the ones that fail)."""
     from flexwing.studies import bands, calibration, draw_flights
@@ -1317,7 +1317,7 @@ class Band(tuple):
 def tip_wing_tumbles() -> np.ndarray:
     """For each draw of ``calibration.predictive``: whether its :math:`L_r/L = 0.75` tip wing
     tumbles on its flight from H (``criteria.tumbles`` of its half-turns), the test
-    :func:`_mark_non_tumbling` applies to the band grids' spanwise flights."""
+    ``_mark_non_tumbling`` applies to the band grids' spanwise flights."""
     from flexwing.studies import calibration
 
     pred = calibration.predictive()
@@ -1330,7 +1330,7 @@ def predictive_95(row_id: str) -> Band:
     under the validity rule of every band: inside
     ``criteria.tumbling_only`` the tip wing's rows (``calibration.TIP_COLUMNS``) leave out the
     draws whose tip wing does not tumble (:func:`tip_wing_tumbles`), as the band grids'
-    spanwise flights are left out (:func:`_mark_non_tumbling`); ValueError when none is
+    spanwise flights are left out (``_mark_non_tumbling``); ValueError when none is
     left."""
     from flexwing.studies import calibration
 
