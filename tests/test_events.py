@@ -77,3 +77,26 @@ def test_errors_survive_pickling_with_their_data():
     back = pickle.loads(pickle.dumps(exc))
     assert type(back) is errors.HingeFolded and str(back) == str(exc)
     assert back.t == 1.25 and back.state_dict["gamma"] == pytest.approx(math.pi / 2)
+
+
+@pytest.mark.parametrize("H", [3.0, 6.0])
+def test_landing_guess_changes_no_bit(monkeypatch, H):
+    """A chunk integrated first up to the guessed landing gives the rows of the whole chunk bit
+    for bit (LSODA's steps do not depend on where its output grid ends), and a guess that falls
+    short (forced here) integrates the whole chunk again: the same flight either way."""
+    wing = designs.Wing("flexible_tips", 0.5)
+    guessed = simulate.fly(wing, H=H).df.to_numpy()
+    monkeypatch.setattr(integration, "_landing_guess", lambda t0, y, H, ts: len(ts))
+    whole = simulate.fly(wing, H=H).df.to_numpy()
+    monkeypatch.setattr(integration, "_landing_guess", lambda t0, y, H, ts: min(len(ts), 3))
+    short = simulate.fly(wing, H=H).df.to_numpy()
+    assert np.array_equal(guessed, whole) and np.array_equal(short, whole)
+
+
+def test_landing_guess_skips_the_rest_of_the_last_chunk():
+    """The guess cuts a chunk that ends well after the landing, and never the release chunk."""
+    ts = np.arange(0.0, 1.001, 1e-3) + 2.0
+    y = np.array([0.0, -2.8, 0.0, -1.4, 0.0, 0.0])  # 2.8 m fallen in 2 s, 0.2 m to go
+    n = integration._landing_guess(2.0, y, 3.0, ts)
+    assert 100 < n < 300  # about 0.23 s of the chunk's 1 s
+    assert integration._landing_guess(0.0, np.zeros(6), 3.0, ts - 2.0) == len(ts)

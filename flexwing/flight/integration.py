@@ -6,7 +6,9 @@ reaching :math:`\lvert \gamma\rvert = 90^\circ`) is bracketed between two grid p
 is the root of the cubic Hermite interpolant of z (slopes :math:`v_z`), and the guess is refined by
 Newton steps on the integrated solution itself (re-integrating from the grid point before the event
 each time, bisection as a safeguard) until abs(z + H) < ``EVENT_TOL`` (1e-9 m; 1e-9 rad for the
-hinge). :func:`integrate` returns the output grid, the states and whether the wing landed;
+hinge). A chunk is integrated first only up to a generous guess of the landing
+(:func:`_landing_guess`; the same numbers, bit for bit, as the whole chunk).
+:func:`integrate` returns the output grid, the states and whether the wing landed;
 :func:`frame` makes the table of a flight (state, angle of attack, speed, accelerations).
 
 Failures are named (:mod:`flexwing.base.errors`): ``HingeFolded``, ``LeftPhysicalRange`` and
@@ -122,7 +124,10 @@ def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT
     while t0 < t_max - 1e-12:
         ts = np.minimum(t0 + dt_out * np.arange(n_chunk + 1), t_max)  # stop at t_max
         ts = ts[np.concatenate([[True], np.diff(ts) > 0])]
-        ys = _odeint(rhs, y, ts, p, rtol, atol)
+        n_first = _landing_guess(t0, y, H, ts)
+        ys = _odeint(rhs, y, ts[:n_first], p, rtol, atol)
+        if n_first < len(ts) and not np.any(ys[1:, 1] <= -H):  # guessed short: the whole chunk
+            ys = _odeint(rhs, y, ts, p, rtol, atol)
         below = np.nonzero(ys[1:, 1] <= -H)[0]
         n = below[0] + 2 if below.size else len(ts)  # rows up to the first one below ground
         k_fold = _check_state(ts[:n], ys[:n], t0)
@@ -139,6 +144,29 @@ def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT
         ys_all.append(ys[1:])
         t0, y = ts[-1], ys[-1]
     return np.concatenate(ts_all), np.vstack(ys_all), False
+
+
+#: How generously a chunk's first integration overestimates the landing (see _landing_guess).
+LANDING_MARGIN, LANDING_PAD = 1.25, 0.05  # factor on the remaining time, and s added
+
+
+def _landing_guess(t0, y, H, ts):
+    r"""How many points of the chunk's grid ``ts`` to integrate first: up to a generous guess of
+    the landing, the remaining fall at the mean descent rate so far,
+    :math:`t_0 + 1.25\,(H + z_0)/(-z_0/t_0) + 0.05` s; the whole chunk at the release or when
+    the guess lies beyond it.
+
+    Why this changes no number: LSODA (``odeint``'s ``itask = 1``) steps past each output time
+    and interpolates, so its steps do not depend on where the grid ends, and the points it
+    returns are those of the whole chunk's grid, bit for bit. When the guess falls short (the
+    wing has not landed by it), the whole chunk is integrated again from the same start. A
+    landing flight so skips the part of its last chunk after the landing (a 3 m fall of about
+    2.1 s integrated 3 s)."""
+    z0 = float(y[1])
+    if t0 <= 0.0 or z0 >= 0.0:
+        return len(ts)
+    t_guess = t0 + LANDING_MARGIN * (H + z0) / (-z0 / t0) + LANDING_PAD
+    return min(len(ts), int(np.searchsorted(ts, t_guess)) + 1)
 
 
 def _landing(H):
