@@ -89,7 +89,8 @@ def notebook(cells):
     nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
     return nb
 
-CELLS = ["import matplotlib.pyplot as plt\nfrom flexwing.paper import designs\n"
+CELLS = ["import sys; print('flexwing.present.figures' in sys.modules)",  # imported yet?
+         "import matplotlib.pyplot as plt\nfrom flexwing.paper import designs\n"
          "print(designs.control().mass)",
          "fig, ax = plt.subplots(figsize=(2, 1)); ax.plot([0, 1], [1, 0]);",
          "from IPython.display import Markdown; Markdown('**x = 1**')",
@@ -107,10 +108,10 @@ fk.preload()
 plain, _ = run(CELLS, False)
 forked, err = run(CELLS, True)
 _, fails = run(["x = 1", "raise ValueError('boom')"], True)
-PRE = ["import sys; print('flexwing.present.figures' in sys.modules)"]
-preloaded = [run(PRE, f)[0][0] for f in (False, True)]  # imported before the first cell?
-print(json.dumps({"same": plain == forked, "err": err, "fails": fails, "forked": forked,
-                  "preloaded": preloaded}))
+# one ordinary kernel (the costly one to start) and two forked: the first cell tells whether
+# flexwing was imported before it ran, the others must show the same outputs
+print(json.dumps({"same": plain[1:] == forked[1:], "err": err, "fails": fails,
+                  "forked": forked, "preloaded": [plain[0], forked[0]]}))
 '''
 
 

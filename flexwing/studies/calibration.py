@@ -592,11 +592,11 @@ def from_H(df: pd.DataFrame, H: float) -> pd.DataFrame:
     """The flight from H as the prefix of a longer fall (same release, same equations): the
     output samples above z = -H and the landing, linear between the samples on either side
     of it (as :func:`range_at`)."""
-    z = df["z"].to_numpy()
+    z, a = df["z"].to_numpy(), df.to_numpy(float)  # a flight's table: float columns only
     k = int(np.nonzero(z <= -H)[0][0])
     f = (-H - z[k - 1]) / (z[k] - z[k - 1])
-    land = df.iloc[k - 1] + f * (df.iloc[k] - df.iloc[k - 1])
-    return pd.concat([df.iloc[:k], land.to_frame().T], ignore_index=True)
+    land = a[k - 1] + f * (a[k] - a[k - 1])
+    return pd.DataFrame(np.vstack([a[:k], land]), columns=df.columns)
 
 
 def _predict_one(u) -> dict:
