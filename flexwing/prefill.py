@@ -16,10 +16,11 @@ study that runs for many seconds on one core, started first, beside the compilat
 
 The order: the models compile in this process while the long one-core studies (among them the
 sympy hinge derivations that several chapters read) run beside it; then the sweeps; then the
-other studies; last the claims registry is evaluated (it reads the studies), so that the seven
-chapters that show verdicts and the tests read one table instead of each evaluating 250 rows,
-and beside it two summaries several chapters read (the coupled claims under the load cases,
-where a base hinge folds), computed once instead of once per chapter.
+other studies; last the claims registry is evaluated (it reads the studies; in two parts, one
+per core), so that the seven chapters that show verdicts and the tests read one table instead
+of each evaluating 250 rows, and beside it two summaries several chapters read (the coupled
+claims under the load cases, where a base hinge folds), computed once instead of once per
+chapter.
 """
 
 from __future__ import annotations
@@ -80,10 +81,11 @@ def _fold_summary():
     return book.fold_summary()
 
 
-def _registry():
+def _registry(part):
     t0, c0 = time.perf_counter(), time.process_time()
-    claims.evaluate()
-    return "claims registry evaluated", time.perf_counter() - t0, time.process_time() - c0
+    claims._evaluated_part(part)
+    return (f"claims registry evaluated, part {part + 1} of {claims.PARTS}",
+            time.perf_counter() - t0, time.process_time() - c0)
 
 
 def _kind(task):
@@ -122,7 +124,7 @@ def main(argv=None) -> int:
         #    reads them (a study still being computed by the other core is waited for, on
         #    the cache's lock, not computed twice)
         rest = long + [pool.submit(_run, t) for t in tasks if not _kind(t)]
-        rest.append(pool.submit(_registry))
+        rest += [pool.submit(_registry, k) for k in range(claims.PARTS)]  # side by side
         rest += [pool.submit(_run, ("coupled claims under the load cases",
                                     claims.load_sensitivity, ())),
                  pool.submit(_run, ("where a base hinge folds", _fold_summary, ()))]

@@ -151,7 +151,7 @@ import numpy as np
 import pandas as pd
 
 from flexwing import models, studies
-from flexwing.base import formatting
+from flexwing.base import formatting, validate
 from flexwing.base.cache import persistent
 from flexwing.derive import panes, scaling
 from flexwing.flight import metrics, simulate
@@ -773,12 +773,29 @@ def _registry_rows() -> dict:
     return _evaluated_rows()
 
 
+#: The registry is evaluated in ``PARTS`` interleaved parts (row i in part i % PARTS), each a
+#: cache entry of its own, so that ``make prefill`` evaluates them side by side, one per core.
+#: A row's evaluation reads only the studies and its own row, so the parts' rows are those of
+#: one pass (the committed scorecard is the check).
+PARTS = 2
+
+
 @persistent
+def _evaluated_part(part: int, parts: int = PARTS) -> dict:
+    """{id: scorecard row} of the rows i of the registry with i % ``parts`` == ``part``."""
+    part = validate.integer("part", part, 0, parts - 1, why="a part of the registry")
+    return {c.id: _row(c) for i, c in enumerate(load()) if i % parts == part}
+
+
 def _evaluated_rows() -> dict:
-    """{id: scorecard row} of the whole registry, kept in the study cache: seven chapters, the
-    command line and the tests read the same rows, computed once per version of the source
-    and data (``make prefill`` computes them after the studies they read)."""
-    return {c.id: _row(c) for c in load()}
+    """{id: scorecard row} of the whole registry, in file order, from its parts
+    (:func:`_evaluated_part`, kept in the study cache): seven chapters, the command line and
+    the tests read the same rows, computed once per version of the source and data
+    (``make prefill`` computes them after the studies they read)."""
+    rows = {}
+    for part in range(PARTS):
+        rows.update(_evaluated_part(part))
+    return {c.id: rows[c.id] for c in load()}
 
 
 def _evaluate(claims) -> pd.DataFrame:
