@@ -203,9 +203,18 @@ def printed_centrifugal_coefficient(wing) -> float:
     r"""C with the printed :math:`M_{\text{centrif}} = C \dot\theta^2 \sin(\gamma)`, for a spanwise
     design (kg m²)."""
 
-    vals = {sigma: wing.sigma_f, W: wing.W, L: wing.L, L_f: wing.L_f, lam: wing.ratio,
-            n: PAPER.materials.n}
-    return float(_printed_centrifugal(wing.family).subs(vals))
+    return _printed_centrifugal_at(wing.family, float(wing.sigma_f), float(wing.W),
+                                   float(wing.L), float(wing.L_f), float(wing.ratio),
+                                   float(PAPER.materials.n))
+
+
+@functools.lru_cache(maxsize=4096)
+def _printed_centrifugal_at(family, sigma_f, W_, L_, L_f_, ratio, n_) -> float:
+    """C of ``family`` at these numbers (remembered: the band flights fly each design under
+    every posterior draw, whose coefficients leave C unchanged; the same substitution, so the
+    same C)."""
+    vals = {sigma: sigma_f, W: W_, L: L_, L_f: L_f_, lam: ratio, n: n_}
+    return float(_printed_centrifugal(family).subs(vals))
 
 
 def aero_moment_ratio(family: str) -> float:
