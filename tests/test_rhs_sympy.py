@@ -22,6 +22,7 @@ change of any one of them (for example the a_z part of M_inertia, or half the sk
 floor) cannot pass.
 """
 
+import functools
 import math
 
 import numpy as np
@@ -69,6 +70,7 @@ def coefficient_curves(paper, form, floor_scale=1.0):
     return c_L, c_D
 
 
+@functools.cache  # built once per (paper, form, floor): the tests evaluate it at many states
 def section_loads(paper, form, floor_scale=1.0):
     """Per unit span: (f_x, f_n, torque density) of a section moving through the air with
     (u_x, u_n) along the chord and its normal, as one numeric function."""
