@@ -1056,8 +1056,11 @@ def band_trends(model: str = "rigid") -> pd.DataFrame:
 def _fam(t, family: str, below_one: bool = True) -> pd.DataFrame:
     """The flown designs of ``family`` in one draw's table: status ok, built range, by ratio
     (below 1 unless ``below_one`` is False: then the control, ratio 1, too)."""
-    d = t[(t["family"] == family) & (t["status"] == "ok") & criteria.built(t["ratio"])]
-    return (d[d["ratio"] < 1] if below_one else d).sort_values("ratio", kind="stable")
+    r = t["ratio"].to_numpy(float)  # in numpy: a measure reads this about 30 times a draw
+    keep = ((t["family"].to_numpy() == family) & (t["status"].to_numpy() == "ok")
+            & criteria.built(r) & ((r < 1) if below_one else True))
+    idx = np.nonzero(keep)[0]
+    return t.iloc[idx[np.argsort(r[idx], kind="stable")]]
 
 
 def _gain(t) -> float:
