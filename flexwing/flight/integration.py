@@ -7,7 +7,7 @@ is the root of the cubic Hermite interpolant of z (slopes :math:`v_z`), and the 
 Newton steps on the integrated solution itself (re-integrating from the grid point before the event
 each time, bisection as a safeguard) until abs(z + H) < ``EVENT_TOL`` (1e-9 m; 1e-9 rad for the
 hinge). A chunk is integrated first only up to a generous guess of the landing
-(:func:`_landing_guess`; the same numbers, bit for bit, as the whole chunk).
+(``_landing_guess``; the same numbers, bit for bit, as the whole chunk).
 :func:`integrate` returns the output grid, the states and whether the wing landed;
 :func:`frame` makes the table of a flight (state, angle of attack, speed, accelerations).
 
