@@ -276,3 +276,20 @@ def test_draw_tables_mark_non_tumbling_flights(monkeypatch):
     assert np.allclose(tumbling["value"], base_only, equal_nan=True)
     assert not np.allclose(every["value"], tumbling["value"], equal_nan=True)
     assert (at_all["value"] < 1).all()  # no tip wing tumbles in the made-up table
+
+
+def test_only_bands_over_articulated_flights_are_judged_again():
+    """The validity rule computes again the bands that read articulated flights (the spanwise
+    and Table 1 band flights, the tip wing's measured numbers) and no other: the others are
+    the same inside the tumbling-only switch (a chordwise, a map and a control row shown)."""
+    yes = ["flight.improvement", "span.flapping", "flight.all_tumble", "flight.tips075.range",
+           "flight.loo.tips075"]
+    no = ["chord.edges_worse", "chord.optimal_min_I", "flight.half_weight",
+          "flight.control.range", "flight.V"]
+    assert all(checks.band_reads_articulated(i) for i in yes)
+    assert not any(checks.band_reads_articulated(i) for i in no)
+    for i in ("chord.edges_worse", "chord.optimal_min_I", "flight.control.range"):
+        c = claims.get(i)
+        before = claims.predictive(c)
+        with criteria.tumbling_only():
+            assert claims.predictive(c) == before, i

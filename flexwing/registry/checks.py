@@ -1327,6 +1327,20 @@ def tip_wing_tumbles() -> np.ndarray:
     return criteria.tumbles(pred["status"], pred["tips_half_turns"])
 
 
+def band_reads_articulated(row_id: str) -> bool:
+    """Whether the band of row ``row_id`` reads the articulated flights that
+    ``criteria.tumbling_only`` can leave out: a band over the spanwise or Table 1 band flights
+    (``DRAW_MEASURES`` kinds "spanwise" and "table1", which :func:`_draw_tables` marks) or a
+    measured number of the tip wing (``calibration.TIP_COLUMNS``, :func:`predictive_95`).
+    Any other band is the same inside the switch, so the validity rule need not compute it
+    again."""
+    from flexwing.studies import calibration
+
+    if row_id in DRAW_MEASURES:
+        return DRAW_MEASURES[row_id][0] in ("spanwise", "table1")
+    return calibration.MEASUREMENT_ROWS.get(row_id) in calibration.TIP_COLUMNS
+
+
 def predictive_95(row_id: str) -> Band:
     """The recorded 95 % predictive interval of a measured number
     (``calibration.predictive_95``, a :class:`Band` with ``calibration.interval_error``)

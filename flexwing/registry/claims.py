@@ -901,16 +901,19 @@ def judge(c: Claim) -> dict:
 
 def band_validity(c: Claim, pi: tuple[float, float] | None) -> tuple[str, str]:
     """The second verdict (:func:`verdict_95` of the band ``pi``) under the validity rule
-    (``criteria.OUTSIDE_RULE``, the point verdict's: :func:`tumbling_validity`). Every band is
-    computed again inside ``criteria.tumbling_only``, where the posterior draws' articulated
-    flights that do not tumble are left out: the band grids' spanwise flights
-    (``checks.draw_measures``) and the tip wing of the measured numbers'
-    (``checks.predictive_95``); a band verdict that changes there, or that has nothing left to
-    judge, is "outside the model's validity". Returns (verdict 95%, the finding in words: ""
-    when the non-tumbling flights do not move the band)."""
+    (``criteria.OUTSIDE_RULE``, the point verdict's: :func:`tumbling_validity`). Every band
+    that reads articulated flights (``checks.band_reads_articulated``) is computed again
+    inside ``criteria.tumbling_only``, where the posterior draws' articulated flights that do
+    not tumble are left out: the band grids' spanwise flights (``checks.draw_measures``) and
+    the tip wing of the measured numbers' (``checks.predictive_95``); a band verdict that
+    changes there, or that has nothing left to judge, is "outside the model's validity".
+    Returns (verdict 95%, the finding in words: "" when the non-tumbling flights do not move
+    the band)."""
     if pi is None:
         return "", ""
     v = verdict_95(c, pi)
+    if not checks.band_reads_articulated(c.id):  # the switch cannot move it
+        return v, ""
     with criteria.tumbling_only():
         try:
             pt = predictive(c)
