@@ -1330,7 +1330,7 @@ def tip_wing_tumbles() -> np.ndarray:
 def band_reads_articulated(row_id: str) -> bool:
     """Whether the band of row ``row_id`` reads the articulated flights that
     ``criteria.tumbling_only`` can leave out: a band over the spanwise or Table 1 band flights
-    (``DRAW_MEASURES`` kinds "spanwise" and "table1", which :func:`_draw_tables` marks) or a
+    (``DRAW_MEASURES`` kinds "spanwise" and "table1", which ``_draw_tables`` marks) or a
     measured number of the tip wing (``calibration.TIP_COLUMNS``, :func:`predictive_95`).
     Any other band is the same inside the switch, so the validity rule need not compute it
     again."""
