@@ -177,3 +177,21 @@ def test_the_in_sample_rows_are_banded_measurement_rows():
     for i in cal.IN_SAMPLE:
         assert i in rows, i
         assert rows[i].kind == "measurement" and rows[i].predictive, i
+
+
+def test_measurement_error_half_double_test_starts_from_the_recorded_verdicts():
+    """The chapter's half / double test of the measured numbers' errors: at the errors as
+    assumed it gives every such row's recorded band verdict (so it tests the scorecard's
+    verdicts, not others), and doubling an error that dominates the interval widens it."""
+    from flexwing.present import figures_calibration as fcal
+    from flexwing.registry import claims
+
+    sig = fcal.sigma_sensitivity()
+    sc = claims.evaluate([claims.get(i) for i in sig["id"]]).set_index("id")
+    assert list(sig["verdict x1"]) == [sc.loc[i, "verdict 95%"] for i in sig["id"]]
+    for rid in ("flight.beta", "s_chord.St"):  # the error as wide as the model's spread
+        widths = [np.subtract(*cal.predictive_interval(rid, sigma_factor=f)[::-1])
+                  for f in (0.5, 1.0, 2.0)]
+        assert widths[0] < widths[1] < widths[2], (rid, widths)
+    with pytest.raises(ValueError, match="sigma_factor"):
+        cal.predictive_interval("flight.beta", sigma_factor=0.0)

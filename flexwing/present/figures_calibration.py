@@ -353,3 +353,32 @@ def stride_table(effect=None) -> object:
                     "> 2 errors: expected": f"{100 * 2 * norm.cdf(-2 / sd):.1f} %",
                     "largest move": f"{_over(top)} errors" if top >= 1 else "under 1 error"})
     return pd.DataFrame(out)
+
+
+#: The factors the measured numbers' errors are scaled by to test their band verdicts (the
+#: scorecard's half / double test of a threshold, applied to the errors the bands assume).
+SIGMA_FACTORS = (0.5, 2.0)
+
+
+def sigma_sensitivity(factors=SIGMA_FACTORS):
+    """Each measured-number row (``calibration.MEASUREMENT_ROWS``): its 95 % predictive interval
+    and band verdict with the measurement errors as assumed (``calibration.ROW_SIGMA``,
+    ``RANGE_REL_SIGMA``) and with every error scaled by each of ``factors``, in increasing
+    order of the factor. Each verdict is taken on the interval rounded to the digits its
+    bootstrap error supports, as the registry records it; the interval is printed with one
+    digit more (so that rounding does not make a wider interval look narrower)."""
+    import pandas as pd
+
+    from flexwing.registry import claims
+
+    rows = []
+    for rid in cal.MEASUREMENT_ROWS:
+        c = claims.get(rid)
+        d = cal.decimals_for(cal.interval_error(rid))
+        row = {"id": rid}
+        for f in sorted({1.0, *factors}):
+            lo, hi = cal.predictive_interval(rid, sigma_factor=f)
+            row[f"band x{f:g}"] = f"{lo:.{d + 1}f} to {hi:.{d + 1}f}"
+            row[f"verdict x{f:g}"] = claims.verdict_95(c, (round(lo, d), round(hi, d)))
+        rows.append(row)
+    return pd.DataFrame(rows)

@@ -668,21 +668,24 @@ RANGE_REL_SIGMA = 0.05
 N_NOISE = 100  # measurement-error samples per draw
 
 
-def measured(y, sigma: float | None, rng) -> np.ndarray:
+def measured(y, sigma: float | None, rng, scale: float = 1.0) -> np.ndarray:
     r"""The one measurement rule of the bands: model values ``y`` as a measurement would give
     them, ``N_NOISE`` samples each (shape (len(y), N_NOISE)): y plus a normal error of standard
     deviation ``sigma`` (``ROW_SIGMA`` of the quantity; None: ``RANGE_REL_SIGMA`` of
-    :math:`|y|`, the ranges' and accelerations' error), drawn from the Generator ``rng``.
+    :math:`|y|`, the ranges' and accelerations' error) times ``scale`` (1: the error as
+    assumed; the chapter's half / double test scales it), drawn from the Generator ``rng``.
     The measured-number rows' intervals and the Table 1 row on the measured ranges
     (``flexwing.registry.checks.MEASURED``) both use it."""
     y = np.asarray(y, float)
     z = rng.standard_normal((len(y), N_NOISE))
-    return y[:, None] + (sigma if sigma is not None else RANGE_REL_SIGMA * np.abs(y)[:, None]) * z
+    e = sigma if sigma is not None else RANGE_REL_SIGMA * np.abs(y)[:, None]
+    return y[:, None] + (e if scale == 1.0 else scale * e) * z
 
 
-def _interval(y, w, sigma, level, rng):
+def _interval(y, w, sigma, level, rng, scale=1.0):
     a = (1 - level) / 2
-    return weighted_quantile(measured(y, sigma, rng).ravel(), np.repeat(w, N_NOISE), [a, 1 - a])
+    return weighted_quantile(measured(y, sigma, rng, scale).ravel(), np.repeat(w, N_NOISE),
+                             [a, 1 - a])
 
 
 def _check_row(row_id: str) -> str:
@@ -713,15 +716,20 @@ def _weights(df: pd.DataFrame, keep) -> np.ndarray:
     return w / w.sum()
 
 
-def predictive_interval(row_id: str, level: float = 0.95, keep=None) -> tuple[float, float]:
+def predictive_interval(row_id: str, level: float = 0.95, keep=None,
+                        sigma_factor: float = 1.0) -> tuple[float, float]:
     """The 95 % posterior-predictive interval of the measurement of row ``row_id``: the
     model's value over the flown draws (importance weights) plus the row's measurement error.
-    ``keep``: a bool per draw of :func:`predictive`, the draws left out weigh 0."""
+    ``keep``: a bool per draw of :func:`predictive`, the draws left out weigh 0.
+    ``sigma_factor`` scales the measurement error (1: as assumed)."""
     col = _check_row(row_id)
     validate.real("level", level, 0.0, 1.0, lo_open=True, hi_open=True)
+    sigma_factor = validate.real("sigma_factor", sigma_factor, 0.0, 10.0, lo_open=True,
+                                 why="a factor on the measurement error")
     df = predictive()
     y, w = df[col].to_numpy(float), _weights(df, keep)
-    lo, hi = _interval(y, w, ROW_SIGMA.get(col), level, np.random.default_rng(SEED + 7))
+    lo, hi = _interval(y, w, ROW_SIGMA.get(col), level, np.random.default_rng(SEED + 7),
+                       sigma_factor)
     return float(lo), float(hi)
 
 
