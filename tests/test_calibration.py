@@ -135,10 +135,21 @@ def test_tip_gain_is_the_flown_draws():
 
 # ------------------------------------------------------------------------ verdicts at 95 %
 def test_every_banded_row_is_a_measurement_with_a_verdict():
+    import re
+
     from flexwing.registry import checks
 
     banded = [c for c in claims.load() if c.predictive]
-    assert {c.id for c in banded} == set(cal.MEASUREMENT_ROWS) | set(checks.DRAW_MEASURES)
+    # a row that restates a measured number carries that number's band: the same compute
+    restating = {}
+    for c in banded:
+        m = re.fullmatch(r"checks\.predictive_95\('([^']+)'\)", c.predictive)
+        if m and m.group(1) != c.id:
+            restating[c.id] = m.group(1)
+    for rid, ref in restating.items():
+        assert ref in cal.MEASUREMENT_ROWS and claims.get(ref).compute == claims.get(rid).compute
+    assert {c.id for c in banded} == (set(cal.MEASUREMENT_ROWS) | set(checks.DRAW_MEASURES)
+                                      | set(restating))
     assert all(c.kind == "measurement" for c in banded)
     df = claims.evaluate(banded)
     assert (df["pi95 low"] <= df["pi95 high"]).all()  # a trend may have one value per draw
