@@ -458,3 +458,19 @@ def test_trend_bands_carry_the_error_of_their_ends():
         t = figures_calibration.band_trend_table(kind)
         col = t["calibrated band of the measure"]
         assert col[col != "(a sign)"].str.contains("ends ±").all()
+
+
+def test_tie_rule_reading_of_the_optimal_design():
+    """The tie-rule reading counts a least-inertia wing with flexible tips among the best
+    when it flies within SAME_RANGE of the longest flight, and not beyond it."""
+    import pandas as pd
+
+    from flexwing.registry import checks, criteria
+
+    def table(deficit):
+        return pd.DataFrame({"L_r/L": [0.5, 1.0], "W_r/W": [0.3, 0.6], "I_star": [1.0, 2.0],
+                             "status": ["ok", "ok"], "range": [1.0 - deficit, 1.0]})
+
+    assert checks.optimal_design_holds_with_ties(table(criteria.SAME_RANGE / 2))
+    assert not checks.optimal_design_holds_with_ties(table(2 * criteria.SAME_RANGE))
+    assert checks.optimal_design_holds(table(criteria.SAME_RANGE / 2)) == 0.0  # strict reading

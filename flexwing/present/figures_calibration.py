@@ -379,6 +379,6 @@ def sigma_sensitivity(factors=SIGMA_FACTORS):
         for f in sorted({1.0, *factors}):
             lo, hi = cal.predictive_interval(rid, sigma_factor=f)
             row[f"band x{f:g}"] = f"{lo:.{d + 1}f} to {hi:.{d + 1}f}"
-            row[f"verdict x{f:g}"] = claims.verdict_95(c, (round(lo, d), round(hi, d)))
+            row[f"verdict x{f:g}"] = claims.verdict_95(c, cal.predictive_95(rid, sigma_factor=f))
         rows.append(row)
     return pd.DataFrame(rows)

@@ -440,12 +440,30 @@ def chordwise_transient_vs_control(family: str, which: str, table: dict | None =
     return float(v.max() if which == "max" else v.min())
 
 
+def _map_built(df: pd.DataFrame | None = None) -> pd.DataFrame:
+    """The design map's flown designs of the built range (criteria.built on both L_r/L and
+    W_r/W); ``df``: another map's rows, default the book's map."""
+    df = studies.paper.design_map() if df is None else df
+    return df[(df["status"] == "ok") & criteria.built(df["L_r/L"]) & criteria.built(df["W_r/W"])]
+
+
+def optimal_design_holds_with_ties(df: pd.DataFrame | None = None) -> bool:
+    """The Conclusion's sentence under the tie rule the book uses for "the same range"
+    elsewhere (``criteria.SAME_RANGE``, as the tip wings' optimum): some design within
+    SAME_RANGE of the longest flight has flexible tips and the map's smallest I*. The
+    registry's rows take the single longest flight (:func:`optimal_design_holds`); the
+    calibration chapter shows what this reading changes. ``df`` as in ``_map_best``."""
+    df = _map_built(df)
+    tied = df[df["range"] >= (1 - criteria.SAME_RANGE) * df["range"].max()]
+    least = np.isclose(tied["I_star"], df["I_star"].min(), rtol=1e-9, atol=0)
+    return bool((least & (tied["L_r/L"] < 1)).any())
+
+
 def _map_best(df: pd.DataFrame | None = None) -> dict:
     """The design map's best wing and its smallest moment of inertia, over the designs of the
     built range (criteria.built on both L_r/L and W_r/W). ``df``: another map's rows (a
     posterior draw's, ``studies.draw_flights``); default the book's map."""
-    df = studies.paper.design_map() if df is None else df
-    df = df[(df["status"] == "ok") & criteria.built(df["L_r/L"]) & criteria.built(df["W_r/W"])]
+    df = _map_built(df)
     best = df.loc[df["range"].idxmax()]
     return {"L_r/L": float(best["L_r/L"]), "I_star": float(best["I_star"]),
             "I_star_min": float(df["I_star"].min())}

@@ -679,7 +679,7 @@ def measured(y, sigma: float | None, rng, scale: float = 1.0) -> np.ndarray:
     y = np.asarray(y, float)
     z = rng.standard_normal((len(y), N_NOISE))
     e = sigma if sigma is not None else RANGE_REL_SIGMA * np.abs(y)[:, None]
-    return y[:, None] + (e if scale == 1.0 else scale * e) * z
+    return y[:, None] + scale * e * z  # scale 1: the same bits (1.0 * e is exact)
 
 
 def _interval(y, w, sigma, level, rng, scale=1.0):
@@ -765,10 +765,11 @@ def decimals_for(error: float) -> int:
     return max(0, math.floor(-math.log10(2 * error)))
 
 
-def predictive_95(row_id: str, keep=None) -> tuple[float, float]:
+def predictive_95(row_id: str, keep=None, sigma_factor: float = 1.0) -> tuple[float, float]:
     """:func:`predictive_interval` rounded to the decimals its Monte Carlo error supports (what
-    the registry records, so that every machine records the same); ``keep`` as there."""
-    lo, hi = predictive_interval(row_id, keep=keep)
+    the registry records, so that every machine records the same); ``keep`` and
+    ``sigma_factor`` as there."""
+    lo, hi = predictive_interval(row_id, keep=keep, sigma_factor=sigma_factor)
     d = decimals_for(interval_error(row_id, keep))
     return round(lo, d), round(hi, d)
 
