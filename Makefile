@@ -171,7 +171,7 @@ scorecard: $(STAMP)
 
 # The perturbation test (tools/perturb_check.py): the registry and every number the chapters
 # glue into their pages, recomputed under each FLEXWING_PERTURB (flexwing/base/perturb.py:
-# initial states moved by 1e-13, rtol changed by 3 %, the compiled Jacobian off), against the
+# initial states moved by 1e-13, rtol changed by 3 %, every flight by LSODA), against the
 # committed scorecard and the book's execution cache; fails when a printed digit or verdict moves.
 perturb: prefill execute
 	$(BIN)/python tools/perturb_check.py

@@ -35,7 +35,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from flexwing import models, studies
 from flexwing.derive import panes
-from flexwing.flight import release
+from flexwing.flight import dop853, release
 from flexwing.paper import designs
 from flexwing.registry import claims
 
@@ -110,11 +110,13 @@ def main(argv=None) -> int:
     t_all = time.perf_counter()
     workers = os.cpu_count() or 1
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        # 1. the models compile here (numba's disk cache; compiling them in two processes at
-        #    once was slower, each compiling the shared functions again) while the long
-        #    one-core studies run beside them
+        # 1. the models and their integrators compile here (numba's disk cache; compiling
+        #    them in two processes at once was slower, each compiling the shared functions
+        #    again) while the long one-core studies run beside them
         long = [pool.submit(_run, t) for t in tasks if _kind(t) == "long"]
         t = models.warm_up()
+        dop853.warm_up([m.module for m in models.FLIGHT.values()])  # and their integrators
+        t = time.perf_counter() - t_all
         release.release_height()
         print(f"prefill: compiled models ready in {t:.2f} s", flush=True)
         # 2. the sweeps, each over all cores

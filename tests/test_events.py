@@ -83,7 +83,9 @@ def test_errors_survive_pickling_with_their_data():
 def test_landing_guess_changes_no_bit(monkeypatch, H):
     """A chunk integrated first up to the guessed landing gives the rows of the whole chunk bit
     for bit (LSODA's steps do not depend on where its output grid ends), and a guess that falls
-    short (forced here) integrates the whole chunk again: the same flight either way."""
+    short (forced here) integrates the whole chunk again: the same flight either way. The guess
+    is LSODA's (``FLEXWING_PERTURB=lsoda``; the compiled method flies each flight in one call)."""
+    monkeypatch.setenv("FLEXWING_PERTURB", "lsoda")
     wing = designs.Wing("flexible_tips", 0.5)
     guessed = simulate.fly(wing, H=H).df.to_numpy()
     monkeypatch.setattr(integration, "_landing_guess", lambda t0, y, H, ts: len(ts))

@@ -15,7 +15,7 @@ def test_no_perturbation_by_default(monkeypatch):
     monkeypatch.delenv("FLEXWING_PERTURB", raising=False)
     y = [0.0, 1.5, -2.0]
     assert perturb.state(y).tolist() == y
-    assert perturb.rtol(1e-8) == 1e-8 and perturb.steps(100) == 100 and perturb.jacobian_on()
+    assert perturb.rtol(1e-8) == 1e-8 and perturb.steps(100) == 100 and not perturb.lsoda()
 
 
 def test_state_moves_by_1e13_relative(monkeypatch):
@@ -28,11 +28,12 @@ def test_state_moves_by_1e13_relative(monkeypatch):
     assert y.tolist() == [0.0, 1.5, -2.0, 0.25]  # the caller's state is not touched
 
 
-def test_rtol_and_jacobian_modes(monkeypatch):
+def test_rtol_and_integrator_modes(monkeypatch):
     monkeypatch.setenv("FLEXWING_PERTURB", "rtol")
     assert perturb.rtol(1e-8) == pytest.approx(1.03e-8) and perturb.steps(100) == 103
-    monkeypatch.setenv("FLEXWING_PERTURB", "nojac")
-    assert not perturb.jacobian_on() and perturb.rtol(1e-8) == 1e-8
+    assert not perturb.lsoda()
+    monkeypatch.setenv("FLEXWING_PERTURB", "lsoda")
+    assert perturb.lsoda() and perturb.rtol(1e-8) == 1e-8
 
 
 def test_unknown_mode_is_named(monkeypatch):
@@ -46,7 +47,7 @@ def test_unknown_mode_is_named(monkeypatch):
 def test_numerics_variables_key_the_study_cache(monkeypatch, var):
     monkeypatch.delenv(var, raising=False)
     before = cache._environment_tag()
-    monkeypatch.setenv(var, "nojac" if var == "FLEXWING_PERTURB" else "x")
+    monkeypatch.setenv(var, "lsoda" if var == "FLEXWING_PERTURB" else "x")
     assert cache._environment_tag() != before
 
 

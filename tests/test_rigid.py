@@ -41,7 +41,9 @@ def test_broadside_fall_reaches_drag_terminal_speed():
     mat, ae = PAPER.materials, PAPER.aero
     V_t = math.sqrt(2 * ctrl.mass * mat.g / (mat.rho * ctrl.L * ctrl.W * ae.C_D))
     assert np.allclose(-Y[:, 3], V_t * np.tanh(mat.g * t / V_t), rtol=1e-6, atol=1e-8)
-    assert np.allclose(Y[:, 4], 0.0, atol=1e-12)
+    # flat is an unstable equilibrium: rounding errors of 1e-25 rad grow (to 2e-9 rad by the
+    # landing with DOP853), not a torque
+    assert np.allclose(Y[:, 4], 0.0, atol=1e-8)
 
 
 def test_spin_down_in_still_air():

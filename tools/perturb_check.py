@@ -1,7 +1,7 @@
 """The perturbation test (``make perturb``): no printed digit or verdict may move when the
 numerics move in their last bits.
 
-For each perturbation of :mod:`flexwing.base.perturb` (``FLEXWING_PERTURB`` = state, rtol, nojac)
+For each perturbation of :mod:`flexwing.base.perturb` (``FLEXWING_PERTURB`` = state, rtol, lsoda)
 this script, in a process of its own with that variable set (so the study cache keeps the
 perturbed results in their own folder):
 
@@ -18,7 +18,7 @@ chapters' executions in the book's execution cache, ``make book`` first) and fai
 text differs, except that two ``mean ± U`` texts agree while their intervals overlap
 (:func:`flexwing.base.formatting.agree`): that is what the ± prints.
 
-Usage: python tools/perturb_check.py [--modes state,rtol,nojac] [--no-book]
+Usage: python tools/perturb_check.py [--modes state,rtol,lsoda] [--no-book]
        python tools/perturb_check.py --collect OUT.json   (internal: glue of this process's run)
 """
 

@@ -54,6 +54,11 @@ Which form :func:`flexwing.flight.integration.integrate` uses is set by the envi
 ``FLEXWING_COMPILED`` (default ``1``; ``0`` runs everything on the reference form, in this
 process and in the worker processes it starts).
 
+How a flight uses these. :mod:`flexwing.flight.dop853` compiles a copy of its integrator
+around each flying model's ``rhs``, so that a flight runs in compiled code from release to
+landing; the functions below serve scipy's LSODA, which integrates any other function, and every
+flight under ``FLEXWING_PERTURB=lsoda`` (the perturbation test's other method).
+
 The Jacobian. In its stiff (BDF) mode LSODA needs d rhs / d y; left to itself it builds it by
 forward differences, with one Python call per state component. ``rhs_jacobian`` builds the
 same kind of forward-difference Jacobian inside compiled code, in one call (steps from
@@ -63,7 +68,7 @@ flight moves by less than the integration tolerance. ``rhs_rows`` and ``rhs_jaco
 written out in each model rather than shared, because numba cannot keep on disk a function
 that receives another compiled function as an argument, nor one made inside a factory.
 
-The integrator's callback. LSODA calls the right-hand side thousands of times per flight, from
+LSODA's callback. LSODA calls the right-hand side thousands of times per flight, from
 Python. Calling a numba dispatcher first works out the types of its arguments, which for a
 NamedTuple of 20 fields costs more than the arithmetic; :func:`entry` looks the compiled
 function up once per flight, for the exact types of ``(t, y, p)``, and hands LSODA that

@@ -2,7 +2,7 @@
 
 A number the book prints must not depend on the CPU, the core count or the last bits of the
 arithmetic. To prove it, every integration in flexwing asks this module for its initial state,
-its relative tolerance and whether to use the compiled Jacobian, and ``make perturb``
+its relative tolerance and its integrator, and ``make perturb``
 (``tools/perturb_check.py``) evaluates the registry once under each perturbation below and fails
 when a printed digit or a verdict moves.
 
@@ -13,8 +13,9 @@ when a printed digit or a verdict moves.
                component of the state), the size of a few rounding errors of a long computation;
 * ``rtol``     every relative tolerance multiplied by 1.03, and every fixed step shortened by
                the same 3 % (the integrator takes other steps);
-* ``nojac``    LSODA builds its Jacobian itself instead of calling the compiled one (other
-               Newton iterations in its stiff steps).
+* ``lsoda``    every flight is integrated by LSODA (scipy's ``odeint``, variable-order Adams
+               and BDF with its own step control) instead of the compiled DOP853
+               (:mod:`flexwing.flight.integration`): another method altogether.
 
 The value enters the study cache's key (``flexwing.base.cache._environment_tag``), so perturbed
 results are kept apart from the normal ones. This module imports nothing from flexwing.
@@ -26,7 +27,7 @@ import os
 
 import numpy as np
 
-MODES = ("state", "rtol", "nojac")
+MODES = ("state", "rtol", "lsoda")
 STATE_SHIFT = 1e-13  # relative move of an initial state
 RTOL_FACTOR = 1.03  # factor on a relative tolerance (and on the number of fixed steps)
 
@@ -59,6 +60,6 @@ def steps(n: int) -> int:
     return int(round(n * RTOL_FACTOR)) if mode() == "rtol" else n
 
 
-def jacobian_on() -> bool:
-    """False under ``nojac``: the integrator is not handed the compiled Jacobian."""
-    return mode() != "nojac"
+def lsoda() -> bool:
+    """True under ``lsoda``: flights are integrated by LSODA, not by the compiled method."""
+    return mode() == "lsoda"

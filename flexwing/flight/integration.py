@@ -1,13 +1,22 @@
 r"""Integrate a model from release until the wing has fallen the release height H.
 
-The integrator is LSODA (``scipy.integrate.odeint``), advanced in chunks on a fixed output grid
-of step ``dt_out``. Events are exact, whatever ``dt_out``: the landing z = -H (and a hinge
+Two integrators, one set of events. A registered model (:mod:`flexwing.base.compiled`) flies
+with :mod:`flexwing.flight.dop853`, Dormand and Prince's explicit 8th-order Runge-Kutta method,
+compiled together with the model's right-hand side, in one call per flight: it steps from the
+release and writes the states on a fixed output grid of step ``dt_out`` from its dense output,
+until the first grid point below the ground (or out of the physical range). Any other
+``rhs(t, y, p)``, and every flight under ``FLEXWING_PERTURB=lsoda``, is integrated by LSODA
+(``scipy.integrate.odeint``, a variable-order Adams/BDF method that switches to its stiff form
+by itself) in 1 s chunks on the same grid; a chunk is integrated first only up to a generous
+guess of the landing (``_landing_guess``; the same numbers, bit for bit, as the whole chunk).
+The two methods agree to the tolerance (``make perturb`` checks that no printed digit moves).
+
+Events are exact, whatever ``dt_out``: the landing z = -H (and a hinge
 reaching :math:`\lvert \gamma\rvert = 90^\circ`) is bracketed between two grid points, a first guess
 is the root of the cubic Hermite interpolant of z (slopes :math:`v_z`), and the guess is refined by
 Newton steps on the integrated solution itself (re-integrating from the grid point before the event
-each time, bisection as a safeguard) until abs(z + H) < ``EVENT_TOL`` (1e-9 m; 1e-9 rad for the
-hinge). A chunk is integrated first only up to a generous guess of the landing
-(``_landing_guess``; the same numbers, bit for bit, as the whole chunk).
+each time, by the same method, bisection as a safeguard) until abs(z + H) < ``EVENT_TOL``
+(1e-9 m; 1e-9 rad for the hinge).
 :func:`integrate` returns the output grid, the states and whether the wing landed;
 :func:`frame` makes the table of a flight (state, angle of attack, speed, accelerations).
 
@@ -30,6 +39,7 @@ from scipy.optimize import brentq
 
 from flexwing.base import compiled, perturb, validate
 from flexwing.base.errors import HingeFolded, IntegratorGaveUp, LeftPhysicalRange, format_state
+from flexwing.flight import dop853
 from flexwing.models import articulated, rigid
 
 #: Default accuracy: range converged to better than 1 mm (see tests/test_rigid.py).
@@ -38,6 +48,9 @@ DT_OUT = 1e-3  # s, output grid
 SPEED_LIMIT = 100.0  # m/s; a wing beyond this has left the physical range
 RATE_LIMIT = 1.0e4  # rad/s
 EVENT_TOL = 1e-9  # m (landing) or rad (hinge fold): how exactly events are located
+#: Most steps the compiled integrator takes in one flight (a flight of 30 s at the stiffest hinge
+#: the articulated model is flown with, ``simulate.MAX_STIFFNESS_FACTOR``, takes fewer).
+MAX_STEPS = 5_000_000
 
 
 def state_names(n):
@@ -90,7 +103,7 @@ def _odeint(f, y0, ts, p, rtol, atol):
     with warnings.catch_warnings():
         warnings.simplefilter("error", ODEintWarning)
         try:
-            jac = compiled.jacobian(f) if perturb.jacobian_on() else None
+            jac = compiled.jacobian(f)
             ys, info = odeint(f, y0, ts, args=(p,), Dfun=jac, tfirst=True,
                               rtol=rtol, atol=atol, full_output=True, mxstep=200000)
         except ODEintWarning as exc:
@@ -107,18 +120,84 @@ def _odeint(f, y0, ts, p, rtol, atol):
     return ys
 
 
-def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT, chunk=1.0):
+#: The integrators ``integrate(method=...)`` takes (None: the default, see :func:`integrate`).
+METHODS = ("dop853", "lsoda")
+
+
+def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT, chunk=1.0,
+              method=None):
     r"""Integrate ``rhs`` from ``y0`` until ``y[1] = z = -H``; returns (t, Y, landed).
 
     Every model's state starts :math:`[x, z, v_x, v_z, \theta, \dot\theta, \ldots]`. A model
-    registered with :mod:`flexwing.base.compiled` runs compiled (or, with ``FLEXWING_COMPILED=0``,
-    as its plain-Python reference); any other ``rhs(t, y, p)`` is called as it is. Under
-    ``FLEXWING_PERTURB`` (:mod:`flexwing.base.perturb`) the start and the tolerance move."""
+    registered with :mod:`flexwing.base.compiled` runs compiled, by :mod:`flexwing.flight.dop853`
+    (or, with ``FLEXWING_COMPILED=0``, the same method in plain Python on its reference form);
+    any other ``rhs(t, y, p)``, and a model of ``dop853.LSODA_MODELS``, is integrated by LSODA
+    (in chunks of ``chunk`` s), called as it is. ``method`` ("dop853" or "lsoda") picks one for a
+    registered model; None takes the default. Under ``FLEXWING_PERTURB``
+    (:mod:`flexwing.base.perturb`) the start and the tolerance move, or (``lsoda``) the default
+    is LSODA for every model."""
     H, t_max, rtol, atol, dt_out = validate.integration_settings(
         H=H, t_max=t_max, rtol=rtol, atol=atol, dt_out=dt_out, n_state=len(y0))
+    if method is not None:
+        validate.choice("method", method, METHODS)
     y0, rtol = perturb.state(y0), perturb.rtol(rtol)
+    if method is None:
+        method = "lsoda" if perturb.lsoda() else "dop853"
+    flight_grid = dop853.solver(rhs) if method == "dop853" else None
+    if flight_grid is None:
+        return _integrate_lsoda(rhs, y0, p, H, t_max, rtol, atol, dt_out, chunk)
+    atol = np.ascontiguousarray(np.broadcast_to(np.asarray(atol, float), y0.shape))
+    ts, ys, status, t_s, y_s = flight_grid(0.0, y0, p, dt_out, t_max, H, rtol, atol, MAX_STEPS,
+                                           SPEED_LIMIT, RATE_LIMIT)
+    if status:
+        _gave_up(status, t_s, y_s)
+    advance = _dop853_advance(flight_grid, p)
+    below = np.nonzero(ys[1:, 1] <= -H)[0]
+    n = below[0] + 2 if below.size else len(ts)  # rows up to the first one below ground
+    k_fold = _check_state(ts[:n], ys[:n], 0.0)
+    if k_fold is not None:
+        _raise_fold(advance, ts, ys, k_fold, rtol, atol)
+    if not below.size:
+        return ts, ys, False
+    k = below[0] + 1
+    t_land, y_land = _locate_event(advance, ts[k - 1], ys[k - 1], ts[k], ys[k], _landing(H),
+                                   rtol, atol)
+    return np.append(ts[:k], t_land), np.vstack([ys[:k], y_land]), True
+
+
+def _gave_up(status, t, y):
+    names = state_names(len(y))
+    why = ("its step fell below the resolution of the time" if status == 1 else
+           f"it took {MAX_STEPS} steps")
+    raise IntegratorGaveUp(
+        f"the integrator (DOP853) gave up at t = {t:.6g} s: {why}; this usually means the "
+        "equations are too stiff to resolve, e.g. a hinge far stiffer than the tumbling (large "
+        f"E or stiffness_factor), or tolerances too tight; state there: "
+        f"{format_state(y, names)}", t=t, state=np.asarray(y), state_names=names)
+
+
+def _dop853_advance(flight_grid, p):
+    """advance(ta, ya, tb, rtol, atol): the state at tb from (ta, ya), by the compiled method
+    (the last row of a grid of two points, ta and tb)."""
+    def advance(ta, ya, tb, rtol, atol):
+        _, ys, status, t, y = flight_grid(ta, np.asarray(ya, float), p, tb - ta, tb, math.inf,
+                                          rtol, atol, MAX_STEPS, math.inf, math.inf)
+        if status:
+            _gave_up(status, t, y)
+        return ys[-1]
+    return advance
+
+
+def _lsoda_advance(f, p):
+    """advance(ta, ya, tb, rtol, atol): the state at tb from (ta, ya), by LSODA."""
+    return lambda ta, ya, tb, rtol, atol: _odeint(f, ya, [ta, tb], p, rtol, atol)[-1]
+
+
+def _integrate_lsoda(rhs, y0, p, H, t_max, rtol, atol, dt_out, chunk=1.0):
+    """LSODA in chunks of ``chunk`` s on the output grid (see the module's docstring)."""
     n_chunk = max(2, int(round(chunk / dt_out)))
     rhs = compiled.integrand(rhs, p, y0)  # the compiled function LSODA calls (or the reference)
+    advance = _lsoda_advance(rhs, p)
     ts_all, ys_all = [np.array([0.0])], [np.asarray(y0, float)[None, :]]
     t0, y = 0.0, np.asarray(y0, float)
     while t0 < t_max - 1e-12:
@@ -132,10 +211,10 @@ def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT
         n = below[0] + 2 if below.size else len(ts)  # rows up to the first one below ground
         k_fold = _check_state(ts[:n], ys[:n], t0)
         if k_fold is not None:
-            _raise_fold(rhs, p, ts, ys, k_fold, rtol, atol)
+            _raise_fold(advance, ts, ys, k_fold, rtol, atol)
         if below.size:
             k = below[0] + 1
-            t_land, y_land = _locate_event(rhs, p, ts[k - 1], ys[k - 1], ts[k], ys[k],
+            t_land, y_land = _locate_event(advance, ts[k - 1], ys[k - 1], ts[k], ys[k],
                                            _landing(H), rtol, atol)
             ts_all.append(np.append(ts[1:k], t_land))
             ys_all.append(np.vstack([ys[1:k], y_land]))
@@ -180,11 +259,11 @@ def _fold(y):
     return abs(y[6]) - math.pi / 2, math.copysign(1.0, y[6]) * y[7]
 
 
-def _raise_fold(rhs, p, ts, ys, k, rtol, atol):
+def _raise_fold(advance, ts, ys, k, rtol, atol):
     if k == 0:
         t_f, y_f = ts[0], ys[0]
     else:
-        t_f, y_f = _locate_event(rhs, p, ts[k - 1], ys[k - 1], ts[k], ys[k], _fold, rtol, atol)
+        t_f, y_f = _locate_event(advance, ts[k - 1], ys[k - 1], ts[k], ys[k], _fold, rtol, atol)
     raise HingeFolded.at(t_f, y_f, state_names(len(y_f)))
 
 
@@ -203,15 +282,16 @@ def _hermite_root(t0, t1, g0, r0, g1, r1):
     return t0 + dt * brentq(g, 0.0, 1.0, xtol=1e-14)
 
 
-def _locate_event(rhs, p, ta, ya, tb, yb, event, rtol, atol, tol=None, max_iter=60):
+def _locate_event(advance, ta, ya, tb, yb, event, rtol, atol, tol=None, max_iter=60):
     r"""(t, y) where ``event(y)[0]`` crosses zero (from < 0 to >= 0) between grid points a, b.
 
-    ``event(y)`` returns :math:`(g, dg/dt)`. The first guess is the Hermite root between the grid
-    points; then safeguarded Newton steps on the integrated solution, re-integrating from
-    (ta, ya) each time, until abs(g) < ``tol`` (default ``EVENT_TOL``). Independent of the grid."""
+    ``event(y)`` returns :math:`(g, dg/dt)`; ``advance(ta, ya, t, rtol, atol)`` integrates.
+    The first guess is the Hermite root between the grid points; then safeguarded Newton steps
+    on the integrated solution, re-integrating from (ta, ya) each time, until abs(g) < ``tol``
+    (default ``EVENT_TOL``). Independent of the grid."""
     tol = EVENT_TOL if tol is None else tol
     # the short re-integrations run 100 times tighter than the flight, so that the event's
-    # location is limited by the flight's own accuracy and not by a fresh LSODA start-up
+    # location is limited by the flight's own accuracy and not by a fresh start-up
     rtol, atol = rtol / 100, np.asarray(atol, float) / 100
     ga, ra = event(ya)
     gb, rb = event(yb)
@@ -221,7 +301,7 @@ def _locate_event(rhs, p, ta, ya, tb, yb, event, rtol, atol, tol=None, max_iter=
     t = min(max(_hermite_root(ta, tb, ga, ra, gb, rb), lo), hi)
     y = yb
     for _ in range(max_iter):
-        y = _odeint(rhs, ya, [ta, t], p, rtol, atol)[-1] if t > ta else np.asarray(ya, float)
+        y = advance(ta, ya, t, rtol, atol) if t > ta else np.asarray(ya, float)
         g, r = event(y)
         if abs(g) < tol:
             return t, y

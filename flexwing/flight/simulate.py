@@ -54,9 +54,9 @@ MODELS = tuple(models.FLIGHT)
 
 
 #: Largest multiple of the hinge stiffness K the articulated model is flown with. Beyond it the
-#: hinge rings so fast and so little that LSODA can spend minutes on it (measured: factor 1e8
-#: on flexible tips at :math:`L_r/L = 0.25` took 215 s); the rigid model is the limit of such a
-#: wing.
+#: hinge rings so fast and so little that an integrator can spend minutes on it (measured with
+#: LSODA: factor 1e8 on flexible tips at :math:`L_r/L = 0.25` took 215 s; at 1e6 it takes 8 s,
+#: the compiled DOP853 0.2 s); the rigid model is the limit of such a wing.
 MAX_STIFFNESS_FACTOR = 1e6
 
 
@@ -142,7 +142,7 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
         dt_out: float = integration.DT_OUT, t_max: float = 30.0, require_landing: bool = True,
         model: str | None = None, n_quad: int = articulated.N_QUAD, stiffness_factor: float = 1.0,
         hinge_terms: str | None = None, induced_drag_cut: float = 0.0,
-        model_options: dict | None = None) -> Flight:
+        model_options: dict | None = None, method: str | None = None) -> Flight:
     r"""Fly ``wing`` from release until it has fallen ``H``.
 
     ``H`` defaults to :func:`flexwing.flight.release.release_height`; ``form`` to
@@ -160,6 +160,8 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
     every design; the rigid plate it flies has no hinge for them to act on). ``atol`` defaults to
     the model's ``ATOL`` (per state). ``model_options`` are keyword arguments of the chosen
     model's ``params`` (e.g. ``forces``, ``k_normal`` of :mod:`flexwing.models.added_mass`).
+    ``method`` picks the integrator (``integration.METHODS``; None: the default of
+    :func:`flexwing.flight.integration.integrate`).
 
     Every input is checked before any work (ValueError naming it, its value and the allowed
     range); a flight that fails raises a named :class:`~flexwing.base.errors.FlightError`.
@@ -169,6 +171,8 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
                                                      induced_drag_cut, require_landing)
     if H is not None:
         H = validate.positive("H", H, unit="m", why="release height")
+    if method is not None:
+        validate.choice("method", method, integration.METHODS)
     spec = models.FLIGHT[name]
     if model_options and model == "coupled" and name == "rigid":
         # a spanwise wing at L_r/L = 1 flies the rigid plate: the coupled model's options
@@ -196,7 +200,7 @@ def fly(wing: Wing, *, H: float | None = None, paper: Paper | None = None, form:
     H = release.release_height() if H is None else H
     try:
         t, Y, landed = integration.integrate(mod.rhs, y0, p, H=H, t_max=t_max, rtol=rtol, atol=atol,
-                                 dt_out=dt_out)
+                                             dt_out=dt_out, method=method)
     except IntegratorGaveUp as exc:
         if not spec.hinged:
             raise

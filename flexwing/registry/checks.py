@@ -198,22 +198,27 @@ NOISE_DESIGNS = (("control", 1.0), ("flexible_tips", 0.75), ("flexible_base", 0.
 #: The looser tolerance, ten times the integration's: its change of range bounds the error of
 #: a range at the integration's own tolerance from above.
 NOISE_RTOL_FACTOR = 10.0
+#: The floor is measured with each integrator (``integration.METHODS``) and is the larger: a
+#: range's integration error, whichever method flew it (LSODA's is the larger, about 10 times
+#: DOP853's).
 
 
 @persistent
 def range_noise_floor() -> float:
     """The measured numerical noise floor of a range, over the control's range: the largest
     change of range when ``NOISE_DESIGNS`` are flown from H with the integration's relative
-    tolerance loosened ``NOISE_RTOL_FACTOR`` times. A step of a trend no larger than this is
-    a tie (criteria.MONOTONIC)."""
+    tolerance loosened ``NOISE_RTOL_FACTOR`` times, by each integrator. A step of a trend no
+    larger than this is a tie (criteria.MONOTONIC)."""
     H = release.release_height()
     ctrl = studies.paper.control_flight().range
     out = []
     for fam, r in NOISE_DESIGNS:
         wing = designs.control() if fam == "control" else designs.Wing(fam, r)
-        a = simulate.fly(wing, H=H).range
-        b = simulate.fly(wing, H=H, rtol=NOISE_RTOL_FACTOR * integration.RTOL).range
-        out.append(abs(a - b) / ctrl)
+        for method in integration.METHODS:
+            a = simulate.fly(wing, H=H, method=method).range
+            b = simulate.fly(wing, H=H, rtol=NOISE_RTOL_FACTOR * integration.RTOL,
+                             method=method).range
+            out.append(abs(a - b) / ctrl)
     return float(max(out))
 
 
