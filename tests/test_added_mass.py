@@ -84,7 +84,7 @@ def test_without_added_mass_it_is_the_paper_model():
         assert np.allclose(am.rhs(0.0, y, p0), rigid.rhs(0.0, y, pr), rtol=1e-12, atol=1e-12)
     a = simulate.fly(ctrl, H=1.0, model="added_mass",
                      model_options={"k_normal": 0, "k_tangential": 0, "k_rotary": 0})
-    b = simulate.fly(ctrl, H=1.0, model="rigid", method="lsoda")  # the added-mass model's method
+    b = simulate.fly(ctrl, H=1.0, model="rigid")
     assert a.range == pytest.approx(b.range, abs=1e-9)
 
 

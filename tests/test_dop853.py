@@ -28,12 +28,9 @@ def grid(rtol, dt_out=1e-3, H=math.inf, t_max=1.0, fn=dop853.flight_grid):
 
 @pytest.mark.parametrize("model", list(models.FLIGHT))
 def test_every_flight_model_has_a_current_copy(model):
-    """Every flight model but those that keep LSODA (dop853.LSODA_MODELS) has its copy."""
+    """Every flight model has its copy, current."""
     mod = models.FLIGHT[model].module
     path = dop853.copy_path(mod.__name__)
-    if mod.__name__ in dop853.LSODA_MODELS:
-        assert not path.exists() and dop853.solver(mod.rhs) is None
-        return
     assert path.exists() and path.read_text() == dop853.copy_text(mod.__name__), (
         f"{path.name} is stale: run `python -m flexwing.flight.dop853`")
     assert dop853.solver(mod.rhs) is not None

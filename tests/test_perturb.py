@@ -3,10 +3,12 @@
 
 import math
 import pickle
+import re
 
 import numpy as np
 import pytest
 
+from flexwing import studies
 from flexwing.base import cache, formatting, perturb
 from flexwing.registry import claims
 
@@ -81,6 +83,43 @@ def test_agree_compares_intervals_of_uncertain_texts_only():
     assert not formatting.agree("0.138 ± 0.003", "0.145 ± 0.003")
     assert not formatting.agree("0.138", "0.139")
     assert formatting.agree("differs", "differs") and not formatting.agree("a", "b")
+
+
+def test_agree_reads_interval_ends_with_their_error():
+    a = "1.37 ± 0.03 m (95 % interval 1.3–1.7 m, ends ± 0.3 m)"
+    # another realisation: every number within the sum of its two U's, printed at other decimals
+    assert formatting.agree(a, "1.40 ± 0.04 m (95 % interval 1.27–2.0 m, ends ± 0.4 m)")
+    assert not formatting.agree(a, "1.45 ± 0.04 m (95 % interval 1.3–1.7 m, ends ± 0.3 m)")
+    assert not formatting.agree(a, "1.37 ± 0.03 m (95 % interval 1.3–2.4 m, ends ± 0.3 m)")
+    # a number without an error (the 95) must be equal, and so must the words
+    assert not formatting.agree(a, "1.37 ± 0.03 m (90 % interval 1.3–1.7 m, ends ± 0.3 m)")
+    assert not formatting.agree(a, "1.37 ± 0.03 s (95 % interval 1.3–1.7 s, ends ± 0.3 s)")
+    assert formatting.agree("0.6 to 1.5 g (ends ± 0.2 g)", "0.7 to 1.4 g (ends ± 0.2 g)")
+    assert not formatting.agree("0.6 to 1.5 g (ends ± 0.2 g)", "0.6 to 2.0 g (ends ± 0.2 g)")
+    # a power of ten is part of the words: (12 ± 3) × 10⁻⁵ is not (14 ± 3) × 10⁻⁶
+    assert formatting.agree("(12 ± 3) × 10⁻⁵", "(14 ± 3) × 10⁻⁵")
+    assert not formatting.agree("(12 ± 3) × 10⁻⁵", "(14 ± 3) × 10⁻⁶")
+
+
+def test_quantiles_are_printed_with_their_monte_carlo_error():
+    q, se = (1.271, 1.37, 1.62), (0.01, 0.02, 0.17)
+    assert formatting.quantiles_text(q, se, "m") == (
+        "1.37 ± 0.04 m (95 % interval 1.3–1.6 m, ends ± 0.4 m)")  # U = 2 se, rounded up
+    assert formatting.quantiles_parts(q, se, "°") == ("1.37 ± 0.04°", "1.3–1.6°, ends ± 0.4°")
+    # a count: no U below 1; a quantile every resample gives alike prints without ±
+    assert formatting.quantiles_text((14, 15, 18), (0, 0.2, 0.9), step=1) == (
+        "15 ± 1 (95 % interval 14–18, ends ± 2)")
+    assert formatting.quantiles_text((14, 15, 18), (0, 0, 0)) == "15 (95 % interval 14–18)"
+
+
+def test_refit_numbers_carry_their_monte_carlo_error():
+    """The refit's quantiles are one realisation of a chain (another integration method gives
+    another): the book prints them with their error, never as bare rounded digits."""
+    text = studies.added_mass.refit_text("H", unit="m")
+    assert re.fullmatch(r"[0-9.]+ ± [0-9.]+ m \(95 % interval [0-9.]+–[0-9.]+ m, "
+                        r"ends ± [0-9.]+ m\)", text), text
+    q, se = studies.added_mass.refit_quantiles_with_error("H")
+    assert q[0] < q[1] < q[2] and all(e > 0 for e in se)
 
 
 def _range_claim(low, high):

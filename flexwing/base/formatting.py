@@ -227,16 +227,80 @@ def parse_uncertain(text: str):
     return (float(m["m"]), float(m["u"])) if m else None
 
 
+_NUMBER = re.compile(r"[-+]?[0-9]+(?:\.[0-9]+)?")
+_PM_AFTER = re.compile(r"\s*± ")
+_ENDS = re.compile(r"ends ± $")
+
+
+def _numbers_with_errors(text: str):
+    """(skeleton, [(value, U)]) of a printed text: the text with every number replaced by
+    ``#``, and each number that is not itself an error with the half-width it is printed with:
+    U of ``mean ± U``, U of the two ends before ``ends ± U`` (:func:`quantiles_text`,
+    :func:`ends_text`), 0 for any other number (it must agree exactly)."""
+    text = str(text)
+    found = list(_NUMBER.finditer(text))
+    values, errors = [], {}
+    is_error = [False] * len(found)
+    for k, m in enumerate(found):
+        before = text[found[k - 1].end() if k else 0:m.start()]
+        if k and _PM_AFTER.fullmatch(before):  # "mean ± U": U belongs to the mean
+            is_error[k] = True
+            errors[k - 1] = float(m[0])
+        elif _ENDS.search(before):  # "lo–hi ..., ends ± U": U belongs to the two ends
+            is_error[k] = True
+            ends = [j for j in range(k - 1, -1, -1) if not is_error[j]][:2]
+            for j in ends:
+                errors.setdefault(j, float(m[0]))
+    for k, m in enumerate(found):
+        if not is_error[k]:
+            values.append((float(m[0]), errors.get(k, 0.0)))
+    return _NUMBER.sub("#", text), values
+
+
 def agree(a: str, b: str) -> bool:
-    """True when two printed numbers say the same: equal texts, or two ``mean ± U`` texts whose
-    intervals overlap (the difference of the means within the sum of the half-widths; a
-    rerun of a chaotic estimate moves its last digit by about its standard error)."""
+    """True when two printed texts say the same: equal texts, or texts alike but for numbers
+    printed with a half-width U (``mean ± U``, or interval ends followed by ``ends ± U``) whose
+    intervals overlap: each such pair differs by at most the sum of the two U's, every other
+    number is equal (a rerun of a chaotic or Monte Carlo estimate moves its last digits by
+    about its standard error; its half-width may print at another decimal)."""
     if str(a) == str(b):
         return True
-    pa, pb = parse_uncertain(a), parse_uncertain(b)
-    if pa is None or pb is None:
+    (ska, va), (skb, vb) = _numbers_with_errors(a), _numbers_with_errors(b)
+    if ska != skb or len(va) != len(vb) or not any(u for _, u in va + vb):
         return False
-    return abs(pa[0] - pb[0]) <= pa[1] + pb[1] + 1e-12 * max(1.0, abs(pa[0]))
+    return all(abs(x - y) <= ux + uy + 1e-12 * max(1.0, abs(x))
+               for (x, ux), (y, uy) in zip(va, vb, strict=True))
+
+
+def quantiles_text(q, se, unit: str = "", step: float | None = None) -> str:
+    """A median and 95 % interval ``q`` = (2.5 %, 50 %, 97.5 % quantiles) of a Monte Carlo
+    sample (a posterior's draws) printed with the Monte Carlo standard error ``se`` of each
+    (a bootstrap's): "1.37 ± 0.04 m (95 % interval 1.3–1.6 m, ends ± 0.4 m)", the two parts of
+    :func:`quantiles_parts`."""
+    median, interval = quantiles_parts(q, se, unit, step)
+    return f"{median} (95 % interval {interval})"
+
+
+def quantiles_parts(q, se, unit: str = "", step: float | None = None) -> tuple[str, str]:
+    """(median, interval) texts of :func:`quantiles_text`: the median as ``mean ± U``
+    (:func:`with_uncertainty`), the ends at the decimal of the larger end's U, followed by it
+    ("1.3–1.6 m, ends ± 0.4 m"). A quantile with zero error (every resample gives the same)
+    prints as it is, without ±. ``step``: the resolution of a quantity that takes only
+    multiples of it (1 for a count), below which no U is printed ("15 ± 1", not "15.0 ± 0.5")."""
+    lo, med, hi = (float(v) for v in q)
+    e_lo, e_med, e_hi = (max(float(v), step / COVERAGE if step else 0.0) for v in se)
+    mid = _join(with_uncertainty(med, e_med) if e_med > 0 else f"{med:g}", unit)
+    e = max(e_lo, e_hi)
+    if e > 0:
+        u = half_width(e)
+        d = max(0, -math.floor(math.log10(u)))
+        return mid, f"{lo:.{d}f}–{hi:.{d}f}{_unit(unit)}, ends ± {u:.{d}f}{_unit(unit)}"
+    return mid, f"{lo:g}–{hi:g}{_unit(unit)}"
+
+
+def _unit(unit: str) -> str:
+    """The unit as :func:`_join` appends it to a number."""
+    return _join("", unit) if unit and unit != "1" else ""
 
 
 class Estimate(float):

@@ -1,8 +1,7 @@
 r"""The compiled integrator: Dormand and Prince's explicit Runge-Kutta method of order 8(5, 3).
 
-Every registered flight model (:mod:`flexwing.base.compiled`) but those of
-:data:`LSODA_MODELS` flies with this method, compiled by numba together with the model's
-right-hand side, so that a flight runs without calling back
+Every registered flight model (:mod:`flexwing.base.compiled`) flies with this method, compiled
+by numba together with the model's right-hand side, so that a flight runs without calling back
 into Python. The method is that of ``scipy.integrate.solve_ivp(method="DOP853")``, with its
 published coefficients (scipy's table ``dop853_coefficients``) and its error control:
 
@@ -56,8 +55,10 @@ processes load them from the disk cache.
 What it changes against LSODA, the method used before: a flight takes 2 to 4 times less time
 (the right-hand side is no longer called from Python), and its numbers move at the level of the
 tolerance (a range by about 1e-7 m at ``rtol`` = 1e-8). ``make perturb`` flies everything again
-with LSODA (``FLEXWING_PERTURB=lsoda``) and fails if a printed digit or a verdict moves. The
-added-mass model keeps LSODA (:data:`LSODA_MODELS` says why).
+with LSODA (``FLEXWING_PERTURB=lsoda``) and fails if a printed digit or a verdict moves. For the
+added-mass model's Monte Carlo and chaotic estimates (the refit's posterior chain, the APW
+regimes, the Lyapunov ensemble) another method gives another realisation, so those are printed
+with their Monte Carlo error and compared within it (:mod:`flexwing.studies.added_mass`).
 """
 
 from __future__ import annotations
@@ -254,23 +255,10 @@ _HERE = Path(__file__).resolve().parent
 _MARK_BODY, _MARK_END = "# --- integrator: body ---\n", "# --- integrator: end ---\n"
 
 
-#: Flight models that keep LSODA. The added-mass model's numbers include Monte Carlo and chaotic
-#: estimates (the refit's posterior chain and its test flights, the APW regimes and the Lyapunov
-#: ensemble) whose realisation moves with the integration method by more than their printed
-#: digits, though within their statistical error: flown with DOP853, 8 printed values moved
-#: (e.g. the refit's 97.5 % point of H from 2 m to 1.4 m, the refit-median control's descent
-#: angle from 42.7 to 43.6 deg) and two scorecard rows (an APW period 12 +- 3 -> 13 +- 2, the
-#: Lyapunov exponent 0.139 +- 0.003 -> 0.138 +- 0.003, whose verdict at half the threshold
-#: flips). Until those are printed with an error that covers the method, the model keeps the
-#: method they were computed with.
-LSODA_MODELS = ("flexwing.models.added_mass",)
-
-
 def solver(rhs):
     """``flight_grid`` of the copy for a registered model's ``rhs`` (compiled, or its
-    plain-Python form with ``FLEXWING_COMPILED=0``); None for any other function and for the
-    models of :data:`LSODA_MODELS`."""
-    if rhs not in compiled.REGISTRY or rhs.py_func.__module__ in LSODA_MODELS:
+    plain-Python form with ``FLEXWING_COMPILED=0``); None for any other function."""
+    if rhs not in compiled.REGISTRY:
         return None
     name = rhs.py_func.__module__
     try:
@@ -285,8 +273,6 @@ def warm_up(modules) -> None:
     """Compile (or load from the disk cache) the copies of the model modules ``modules``, for
     the types of their ``example_params()``, as the flights call them."""
     for mod in modules:
-        if mod.__name__ in LSODA_MODELS:
-            continue
         n = len(mod.STATE)
         solver(mod.rhs)(0.0, np.zeros(n), mod.example_params(), 1e-3, 1e-3, np.inf, 1e-8,
                         np.full(n, 1e-10), 10, np.inf, np.inf)
@@ -326,6 +312,5 @@ def generate(modules) -> list[Path]:
 if __name__ == "__main__":  # pragma: no cover
     from flexwing import models
 
-    for path in generate([m.module.__name__ for m in models.FLIGHT.values()
-                          if m.module.__name__ not in LSODA_MODELS]):
+    for path in generate([m.module.__name__ for m in models.FLIGHT.values()]):
         print(f"wrote {path}")

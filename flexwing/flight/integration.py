@@ -131,8 +131,8 @@ def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT
     Every model's state starts :math:`[x, z, v_x, v_z, \theta, \dot\theta, \ldots]`. A model
     registered with :mod:`flexwing.base.compiled` runs compiled, by :mod:`flexwing.flight.dop853`
     (or, with ``FLEXWING_COMPILED=0``, the same method in plain Python on its reference form);
-    any other ``rhs(t, y, p)``, and a model of ``dop853.LSODA_MODELS``, is integrated by LSODA
-    (in chunks of ``chunk`` s), called as it is. ``method`` ("dop853" or "lsoda") picks one for a
+    any other ``rhs(t, y, p)`` is integrated by LSODA (in chunks of ``chunk`` s), called as it
+    is. ``method`` ("dop853" or "lsoda") picks one for a
     registered model; None takes the default. Under ``FLEXWING_PERTURB``
     (:mod:`flexwing.base.perturb`) the start and the tolerance move, or (``lsoda``) the default
     is LSODA for every model."""

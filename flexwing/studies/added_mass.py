@@ -225,19 +225,20 @@ OOS_MODELS = {"paper's model, calibrated": "rigid", "refit (added mass, e = 0)":
 def transient_comparison() -> pd.DataFrame:
     r""":math:`\tau_0` and the slope of the chordwise transients (fit max(:math:`\tau_0`, k I*)):
     the paper's model with the paper's coefficients (the book's sweep), the calibrated paper's model
-    and the refit (posterior median and 95 % interval over their draws, rounded to their Monte
-    Carlo error), and the scaling laws."""
+    and the refit (posterior median and 95 % interval over their draws, printed with their Monte
+    Carlo error, :func:`flexwing.base.formatting.quantiles_parts`), and the scaling laws."""
     tau_lin = scaling.evaluate(scaling.derive_tau_linear().result)
     slope_ang = scaling.evaluate(scaling.derive_tau_angular().result, **{"I^*": 1.0})
     fit = transient_fit(chordwise_all())
     rows = [{"model": "paper's model, paper's coefficients", "tau_0 (s)": fit["tau_0"],
-             "tau_0 95 %": "", "slope (s per unit I*)": fit["k"], "slope 95 %": ""}]
+             "tau_0 95 %": "—", "slope (s per unit I*)": fit["k"], "slope 95 %": "—"}]
     for label, m in OOS_MODELS.items():
-        t0, k = refit_quantiles("tau_0", m), refit_quantiles("slope", m)
-        rows.append({"model": label, "tau_0 (s)": t0[1], "tau_0 95 %": f"{t0[0]:g}–{t0[2]:g}",
-                     "slope (s per unit I*)": k[1], "slope 95 %": f"{k[0]:g}–{k[2]:g}"})
-    rows.append({"model": "scaling laws", "tau_0 (s)": tau_lin, "tau_0 95 %": "",
-                 "slope (s per unit I*)": slope_ang, "slope 95 %": ""})
+        t0 = formatting.quantiles_parts(*refit_quantiles_with_error("tau_0", m))
+        k = formatting.quantiles_parts(*refit_quantiles_with_error("slope", m))
+        rows.append({"model": label, "tau_0 (s)": t0[0], "tau_0 95 %": t0[1],
+                     "slope (s per unit I*)": k[0], "slope 95 %": k[1]})
+    rows.append({"model": "scaling laws", "tau_0 (s)": tau_lin, "tau_0 95 %": "—",
+                 "slope (s per unit I*)": slope_ang, "slope 95 %": "—"})
     return pd.DataFrame(rows)
 
 
@@ -246,19 +247,43 @@ def refit_quantiles(column: str, model: str = "refit") -> tuple[float, float, fl
     "beta", "V", "Omega", "St" of the refit, over its flown draws: the in-sample fit), each
     rounded to the decimals its Monte Carlo error supports
     (:func:`flexwing.studies.calibration.rounded_quantiles`)."""
+    return calibration.rounded_quantiles(*_refit_sample(column, model))
+
+
+def refit_quantiles_with_error(column: str, model: str = "refit") -> tuple:
+    """The quantiles of :func:`refit_quantiles`, unrounded, and the Monte Carlo standard error
+    of each (:func:`flexwing.studies.calibration.quantiles_with_error`): what the book prints,
+    as :func:`flexwing.base.formatting.quantiles_text` writes it. The chain and its flown draws
+    are one realisation: another integration method (``make perturb``) gives another, whose
+    quantiles differ from these by about their error."""
+    return calibration.quantiles_with_error(*_refit_sample(column, model))
+
+
+#: Columns of :func:`out_of_sample` that count (designs that tumble): printed at a resolution of 1.
+COUNTS = ("tumbling",)
+
+
+def refit_text(column: str, model: str = "refit", unit: str = "") -> str:
+    """:func:`refit_quantiles_with_error` as printed: "median ± U (95 % interval lo–hi, ends ±
+    U)" (:func:`flexwing.base.formatting.quantiles_text`; a count of :data:`COUNTS` to whole
+    numbers)."""
+    return formatting.quantiles_text(*refit_quantiles_with_error(column, model), unit,
+                                     step=1 if column in COUNTS else None)
+
+
+def _refit_sample(column: str, model: str):
+    """(values, weights) of ``column`` over the draws (see :func:`refit_quantiles`)."""
     if column in ("beta", "V", "Omega", "St"):
         if model != "refit":
             raise ValueError(f"model = {model!r}: the in-sample column {column!r} is the "
                              "refit's (the paper's calibration: studies.calibration)")
         r = refit()
-        y, w = r["draws"][column].to_numpy(float), r["weights"]
-    else:
-        df = out_of_sample(model)
-        if column not in df or column in ("draw", "weight"):
-            raise ValueError(f"column = {column!r}; the allowed values are "
-                             f"{[c for c in df.columns if c not in ('draw', 'weight')]}")
-        y, w = df[column].to_numpy(float), df["weight"].to_numpy(float)
-    return calibration.rounded_quantiles(y, w)
+        return r["draws"][column].to_numpy(float), r["weights"]
+    df = out_of_sample(model)
+    if column not in df or column in ("draw", "weight"):
+        raise ValueError(f"column = {column!r}; the allowed values are "
+                         f"{[c for c in df.columns if c not in ('draw', 'weight')]}")
+    return df[column].to_numpy(float), df["weight"].to_numpy(float)
 
 
 # ------------------------------------------------------------- APW's dimensionless plate
@@ -656,7 +681,10 @@ def _benettin(y, p, d0, n_align, n_units, n_sub):
 
 
 #: The Lyapunov estimate's ensemble (see :func:`lyapunov_max`).
-LYAP_MEMBERS = 16  # independent members
+#: 64 independent members: with 16 (U = 0.003) the interval's lower end lay within U of 0.135,
+#: the lower bound of APW's range at half its width, so that another realisation (another
+#: integration method to the attractor) moved the verdict at half the tolerance; 64 halve U.
+LYAP_MEMBERS = 64  # independent members
 LYAP_UNITS = 1000  # averaged units of a/U per member
 LYAP_ALIGN = 100  # units per member that turn the separation into the leading direction
 LYAP_SPACING = 50.0  # a/U between the members' starting states on the attractor
