@@ -59,6 +59,8 @@ def test_numerics_variables_key_the_study_cache(monkeypatch, var):
     (0.1382, 0.005, "0.14 ± 0.01"),
     (12.346, 0.04, "12.35 ± 0.08"),
     (-0.0004, 0.002, "0.000 ± 0.004"),
+    (0.13826, 0.00043, "0.1383 ± 0.0009"),  # a mean of 10⁻³ or more stays in fixed notation
+    (1.2e-5, 3e-6, "(12 ± 6) × 10⁻⁶"),
 ])
 def test_digits_the_uncertainty_supports(mean, se, text):
     assert formatting.with_uncertainty(mean, se) == text
@@ -96,6 +98,10 @@ def test_agree_reads_interval_ends_with_their_error():
     assert not formatting.agree(a, "1.37 ± 0.03 s (95 % interval 1.3–1.7 s, ends ± 0.3 s)")
     assert formatting.agree("0.6 to 1.5 g (ends ± 0.2 g)", "0.7 to 1.4 g (ends ± 0.2 g)")
     assert not formatting.agree("0.6 to 1.5 g (ends ± 0.2 g)", "0.6 to 2.0 g (ends ± 0.2 g)")
+    # an uncertain number against an exact one: not alike
+    assert not formatting.agree("1.37 ± 0.03 m", "1.37 ± 0 m")
+    assert formatting.agreement(a, a) == 0 and formatting.agreement(a, "b") is None
+    assert formatting.agreement("0.138 ± 0.003", "0.141 ± 0.003") == pytest.approx(0.5)
     # a power of ten is part of the words: (12 ± 3) × 10⁻⁵ is not (14 ± 3) × 10⁻⁶
     assert formatting.agree("(12 ± 3) × 10⁻⁵", "(14 ± 3) × 10⁻⁵")
     assert not formatting.agree("(12 ± 3) × 10⁻⁵", "(14 ± 3) × 10⁻⁶")
@@ -135,6 +141,15 @@ def _range_claim(low, high):
 def test_verdict_of_an_estimate_compares_the_interval(low, high, verdict):
     e = formatting.Estimate.of([0.13, 0.14, 0.135, 0.138])
     assert claims.verdict(_range_claim(low, high), e)[0] == verdict
+
+
+def test_printed_intervals_that_touch_overlap():
+    """0.137 ± 0.002 reaches 0.135, the half-width band's end, though 0.137 - 0.002 and
+    0.13 + 0.01 / 2 differ in their last bit as floats."""
+    c = claims.get("peer.apw.lyapunov.I2.2")
+    assert c.interval(0.5) == pytest.approx((0.125, 0.135))
+    assert c.holds(formatting.Estimate(0.1372, 0.0009), 0.5)  # prints 0.137 ± 0.002
+    assert not c.holds(formatting.Estimate(0.1385, 0.0009), 0.5)  # 0.139 ± 0.002
 
 
 def test_lyapunov_exponent_is_an_ensemble_estimate():

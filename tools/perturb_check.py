@@ -133,31 +133,41 @@ def reference_book(names: list[str]) -> dict | None:
     return out
 
 
-def compare_scorecard(ref: Path, new: Path) -> list[str]:
-    import pandas as pd
+#: (margin, where, reference, perturbed) of every uncertain text that moved yet agreed
+#: (flexwing.base.formatting.agreement: 1 would be a failure); the closest are printed.
+CLOSE: list[tuple[float, str, str, str]] = []
 
-    from flexwing.base.formatting import agree
+
+def agree(where: str, a: str, b: str) -> bool:
+    from flexwing.base.formatting import agreement
+
+    m = agreement(a, b)
+    if m is not None and 0 < m <= 1 or (m == 0 and str(a) != str(b)):
+        CLOSE.append((m, where, str(a), str(b)))
+    return m is not None and m <= 1
+
+
+def compare_scorecard(ref: Path, new: Path, mode: str = "") -> list[str]:
+    import pandas as pd
 
     a = pd.read_csv(ref, dtype=str, keep_default_na=False).set_index("id")
     b = pd.read_csv(new, dtype=str, keep_default_na=False).set_index("id")
     bad = [f"row {i}: missing" for i in a.index.symmetric_difference(b.index)]
     for i in a.index.intersection(b.index):
         for col in ("flexwing", "verdict", "pi95 low", "pi95 high", "verdict 95%"):
-            if not agree(a.loc[i, col], b.loc[i, col]):
+            if not agree(f"{mode}: {i} {col}", a.loc[i, col], b.loc[i, col]):
                 bad.append(f"{i} {col}: {a.loc[i, col]!r} -> {b.loc[i, col]!r}")
     return bad
 
 
-def compare_book(ref: dict, new: dict) -> list[str]:
-    from flexwing.base.formatting import agree
-
+def compare_book(ref: dict, new: dict, mode: str = "") -> list[str]:
     bad = []
     for c, items in ref.items():
         got = new.get(c, {})
         for k, v in items.items():
             if k not in got:
                 bad.append(f"{c}: {k} missing")
-            elif not agree(v, got[k]):
+            elif not agree(f"{mode}: {c}: {k}", v, got[k]):
                 bad.append(f"{c}: {k}: {v!r} -> {got[k]!r}")
     return bad
 
@@ -202,9 +212,9 @@ def main(argv) -> int:
     with tempfile.TemporaryDirectory() as d:
         for mode in modes:
             csv, glued = run_mode(mode, book, names, Path(d))
-            bad = compare_scorecard(ROOT / "data" / "scorecard.csv", csv)
+            bad = compare_scorecard(ROOT / "data" / "scorecard.csv", csv, mode)
             if glued is not None:
-                bad += compare_book(ref_book, json.loads(glued.read_text()))
+                bad += compare_book(ref_book, json.loads(glued.read_text()), mode)
             failures[mode] = bad
     n_book = sum(len(v) for v in (ref_book or {}).values())
     if book and n_book == 0:
@@ -217,6 +227,11 @@ def main(argv) -> int:
                  f"{len(bad)} printed numbers or verdicts moved:"))
         for line in bad:
             print("    " + line)
+    if CLOSE:
+        print(f"perturb: {len(CLOSE)} uncertain values moved within their ± (|change| / sum "
+              "of the two U's; 1 would fail); the closest:")
+        for m, where, a, b in sorted(CLOSE, reverse=True)[:8]:
+            print(f"    {m:.2f}  {where}: {a!r} -> {b!r}")
     print(f"perturb: compared the scorecard ({len(modes)} perturbations)"
           + (f" and {n_book} printed book values" if book else ""))
     return 1 if any(failures.values()) else 0

@@ -212,7 +212,8 @@ def with_uncertainty(mean: float, se: float) -> str:
     m = round(mean / 10.0**e) * 10.0**e
     if m == 0:
         m = 0.0
-    if -3 <= e < 5 and abs(m) < 1e5:
+    # fixed notation as for any number (magnitudes 10⁻³ to 10⁵), or for a U of 10⁻³ and more
+    if abs(m) < 1e5 and (-3 <= e < 5 or (abs(m) >= 1e-3 and e >= -6)):
         return f"{m:.{decimals}f} ± {u:.{decimals}f}"
     return f"({m / 10.0**e:.0f} ± {u / 10.0**e:.0f}) × {power_of_ten(e)}"
 
@@ -257,19 +258,41 @@ def _numbers_with_errors(text: str):
     return _NUMBER.sub("#", text), values
 
 
+def agreement(a: str, b: str) -> float | None:
+    """How close two printed texts come to disagreeing: 0 for equal texts, else the largest
+    ``|x - y| / (U_x + U_y)`` over their pairs of uncertain numbers (:func:`agree` asks for at
+    most 1); None when they cannot agree (other words, an exact number that differs, no
+    uncertain number).
+
+    The two U's of a pair are not required to be alike: the bootstrap error of an interval's
+    end over a few dozen draws rests on the one or two most extreme draws, and two realisations
+    of one refit printed H's upper end as 1.7 ± 0.3 m and 1.45 ± 0.02 m."""
+    if str(a) == str(b):
+        return 0.0
+    (ska, va), (skb, vb) = _numbers_with_errors(a), _numbers_with_errors(b)
+    if ska != skb or len(va) != len(vb) or not any(u for _, u in va + vb):
+        return None
+    worst = 0.0
+    for (x, ux), (y, uy) in zip(va, vb, strict=True):
+        if ux == 0 and uy == 0:
+            if x != y:
+                return None
+            continue
+        if min(ux, uy) == 0:
+            return None
+        worst = max(worst, (abs(x - y) - 1e-12 * max(1.0, abs(x))) / (ux + uy))
+    return worst
+
+
 def agree(a: str, b: str) -> bool:
     """True when two printed texts say the same: equal texts, or texts alike but for numbers
     printed with a half-width U (``mean ± U``, or interval ends followed by ``ends ± U``) whose
     intervals overlap: each such pair differs by at most the sum of the two U's, every other
-    number is equal (a rerun of a chaotic or Monte Carlo estimate moves its last digits by
-    about its standard error; its half-width may print at another decimal)."""
-    if str(a) == str(b):
-        return True
-    (ska, va), (skb, vb) = _numbers_with_errors(a), _numbers_with_errors(b)
-    if ska != skb or len(va) != len(vb) or not any(u for _, u in va + vb):
-        return False
-    return all(abs(x - y) <= ux + uy + 1e-12 * max(1.0, abs(x))
-               for (x, ux), (y, uy) in zip(va, vb, strict=True))
+    number is equal (a rerun of a chaotic or
+    Monte Carlo estimate moves its last digits by about its standard error; its half-width may
+    print at another decimal)."""
+    m = agreement(a, b)
+    return m is not None and m <= 1.0
 
 
 def quantiles_text(q, se, unit: str = "", step: float | None = None) -> str:

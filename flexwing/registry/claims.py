@@ -446,7 +446,10 @@ class Claim:
             lo, hi = lo - t * abs(lo), hi + t * abs(hi)
         if isinstance(value, formatting.Estimate):  # its printed interval against the claim's
             e_lo, e_hi = value.interval()
-            return e_hi >= lo and e_lo <= hi
+            # printed decimals: intervals that touch (0.137 - 0.002 and 0.13 + 0.005) overlap,
+            # whatever the last bit of the two float sums says
+            eps = 1e-9 * max(abs(lo), abs(hi), abs(e_lo), abs(e_hi))
+            return e_hi >= lo - eps and e_lo <= hi + eps
         bare = self.rule == "bound" and self.tol is None and self.rtol is None
         if self.form == "upper" and bare:
             return value < hi

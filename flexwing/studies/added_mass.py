@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import inspect
 import math
 
 import numpy as np
@@ -681,10 +682,14 @@ def _benettin(y, p, d0, n_align, n_units, n_sub):
 
 
 #: The Lyapunov estimate's ensemble (see :func:`lyapunov_max`).
-#: 64 independent members: with 16 (U = 0.003) the interval's lower end lay within U of 0.135,
-#: the lower bound of APW's range at half its width, so that another realisation (another
-#: integration method to the attractor) moved the verdict at half the tolerance; 64 halve U.
-LYAP_MEMBERS = 64  # independent members
+#: 256 independent members. The verdict at half the tolerance asks whether the interval reaches
+#: 0.135, the lower end of APW's range at half its width: with 16 members (0.139 ± 0.003) or 64
+#: (0.139 ± 0.002) its lower end lay one or two standard errors above 0.135, and perturbed
+#: realisations (another integration method to the attractor, rtol changed by 3 %) printed
+#: 0.138 ± 0.003 and 0.137 ± 0.002, touching it; with 256 it lies about six above.
+LYAP_MEMBERS = 256  # independent members
+#: The members are computed in this many parts, side by side (``make prefill``).
+LYAP_PARTS = 4
 LYAP_UNITS = 1000  # averaged units of a/U per member
 LYAP_ALIGN = 100  # units per member that turn the separation into the leading direction
 LYAP_SPACING = 50.0  # a/U between the members' starting states on the attractor
@@ -703,21 +708,37 @@ def lyapunov_max(I_star: float = 2.2, members: int = LYAP_MEMBERS, t_member: int
     finite-time exponents are independent draws. The result is their mean with its standard
     error (:class:`flexwing.base.formatting.Estimate`), printed as mean ± 2 s: a single long
     trajectory gives one such draw, whose digits move with the last bits of the arithmetic.
+    The members are computed in :data:`LYAP_PARTS` interleaved parts
+    (:func:`lyapunov_part`, each its own cache entry, so that ``make prefill`` computes them
+    side by side); the mean and its error do not depend on the order (exact sums).
 
     The integration is a compiled fixed-step Runge-Kutta scheme (no BLAS, no adaptive error
     norm, so no CPU-dependent library kernel enters it): at step 0.01 its error over one unit of
     time is at most 2e-9 of the state (measured against DOP853 at rtol 1e-13 over 200 units),
     a relative change of the separation far below the members' spread."""
+    values = []
+    for part in range(LYAP_PARTS):
+        values += lyapunov_part(part, I_star, members, t_member, t_align, d0, substeps)
+    return formatting.Estimate.of(values)
+
+
+@persistent
+def lyapunov_part(part: int, I_star: float = 2.2, members: int = LYAP_MEMBERS,
+                  t_member: int = LYAP_UNITS, t_align: int = LYAP_ALIGN, d0: float = 1e-8,
+                  substeps: int = LYAP_SUBSTEPS) -> list[float]:
+    """The finite-time exponents of members ``part``, ``part + LYAP_PARTS``, ... of
+    :func:`lyapunov_max` (every part integrates the same run to the attractor)."""
+    validate.choice("part", part, tuple(range(LYAP_PARTS)))
     p = am.apw_dimensionless(I_star)
     t0 = 200.0
     t, Y = apw_run(I_star, FIG3_Y0, t0 + LYAP_SPACING * (members - 1))
     n_sub = perturb.steps(substeps)
     values = []
-    for k in range(members):
+    for k in range(part, members, LYAP_PARTS):
         i = int(round((t0 + LYAP_SPACING * k) / APW_DT))
         y = np.ascontiguousarray(Y[i], dtype=float)
         values.append(_benettin(y, p, d0, t_align, t_member, n_sub))
-    return formatting.Estimate.of(values)
+    return values
 
 
 #: Studies ``make prefill`` computes before the chapters run (``flexwing.prefill``).
@@ -729,5 +750,9 @@ PREFILL = [
     ("added mass: peer cases", peer_comparison, ()),
     ("added mass: APW Fig. 3 regimes", fig3_table, ()),
     ("added mass: APW heteroclinic transition", heteroclinic_I_star, ()),
-    ("added mass: APW Lyapunov exponent", lyapunov_max, (), "long"),
+    # each part with the arguments lyapunov_max passes it (its defaults), so the keys match
+    *[(f"added mass: APW Lyapunov exponent, part {k + 1} of {LYAP_PARTS}", lyapunov_part,
+       (k, *(q.default for q in inspect.signature(lyapunov_max).parameters.values())), "long")
+      for k in range(LYAP_PARTS)],
+    ("added mass: APW Lyapunov exponent", lyapunov_max, ()),
 ]
