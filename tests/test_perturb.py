@@ -150,6 +150,9 @@ def test_printed_intervals_that_touch_overlap():
     assert c.interval(0.5) == pytest.approx((0.125, 0.135))
     assert c.holds(formatting.Estimate(0.1372, 0.0009), 0.5)  # prints 0.137 ± 0.002
     assert not c.holds(formatting.Estimate(0.1385, 0.0009), 0.5)  # 0.139 ± 0.002
+    # a one-sided row: its infinite end leaves the slack finite
+    up = claims.Claim(id="t.up", section="s", quote="q", unit="1", form="upper", value=1.0)
+    assert up.holds(formatting.Estimate(0.9, 0.01)) and not up.holds(formatting.Estimate(1.5, 0.01))
 
 
 def test_lyapunov_exponent_is_an_ensemble_estimate():

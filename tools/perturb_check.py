@@ -154,7 +154,8 @@ def compare_scorecard(ref: Path, new: Path, mode: str = "") -> list[str]:
     b = pd.read_csv(new, dtype=str, keep_default_na=False).set_index("id")
     bad = [f"row {i}: missing" for i in a.index.symmetric_difference(b.index)]
     for i in a.index.intersection(b.index):
-        for col in ("flexwing", "verdict", "pi95 low", "pi95 high", "verdict 95%"):
+        for col in ("flexwing", "verdict", "verdict at half", "verdict at double", "pi95 low",
+                    "pi95 high", "verdict 95%"):
             if not agree(f"{mode}: {i} {col}", a.loc[i, col], b.loc[i, col]):
                 bad.append(f"{i} {col}: {a.loc[i, col]!r} -> {b.loc[i, col]!r}")
     return bad

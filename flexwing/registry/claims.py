@@ -448,7 +448,7 @@ class Claim:
             e_lo, e_hi = value.interval()
             # printed decimals: intervals that touch (0.137 - 0.002 and 0.13 + 0.005) overlap,
             # whatever the last bit of the two float sums says
-            eps = 1e-9 * max(abs(lo), abs(hi), abs(e_lo), abs(e_hi))
+            eps = 1e-9 * max(abs(x) for x in (lo, hi, e_lo, e_hi, 1.0) if math.isfinite(x))
             return e_hi >= lo - eps and e_lo <= hi + eps
         bare = self.rule == "bound" and self.tol is None and self.rtol is None
         if self.form == "upper" and bare:
@@ -613,10 +613,11 @@ def sensitivity(c: Claim) -> dict | None:
 
 
 def posterior(c: Claim) -> dict | None:
-    """{quantile: flexwing's value} under the calibrated posterior, for a row that gives them."""
+    """{quantile: flexwing's value} under the calibrated posterior, for a row that gives them (a
+    text, such as an interval printed with its error, is kept as it is)."""
     if c.posterior is None:
         return None
-    return {k: float(v) for k, v in _eval(c.posterior).items()}
+    return {k: v if isinstance(v, str) else float(v) for k, v in _eval(c.posterior).items()}
 
 
 def readings(c: Claim) -> dict | None:
@@ -953,7 +954,8 @@ def _row(c: Claim) -> dict:
         v, f, at = j["verdict"], j["factor"], j["at"]
         meas = measure(c, val) if val is not None else None
         sens_text = _choices_text(sensitivity(c), c)
-        post_text = "; ".join(f"{k}: {_sig(v)}" for k, v in (posterior(c) or {}).items())
+        post_text = "; ".join(f"{k}: {v if isinstance(v, str) else _sig(v)}"
+                              for k, v in (posterior(c) or {}).items())
         read_text = _choices_text(reads, c)
         band = predictive_with_error(c)
         pi, pi_err = (None, None) if band is None else (band[:2], band[2:])

@@ -272,6 +272,22 @@ def refit_text(column: str, model: str = "refit", unit: str = "") -> str:
                                      step=1 if column in COUNTS else None)
 
 
+def refit_estimate(column: str, model: str = "refit", scale: float = 1.0) -> formatting.Estimate:
+    """The weighted posterior median of :func:`refit_quantiles_with_error`, times ``scale``, with
+    its Monte Carlo standard error, as a :class:`flexwing.base.formatting.Estimate`: what the
+    registry's rows print (``median ± U``) and compare by its interval (a count of
+    :data:`COUNTS` at a resolution of 1, as :func:`refit_text` prints it)."""
+    q, se = refit_quantiles_with_error(column, model)
+    floor = 1 / formatting.COVERAGE if column in COUNTS else 0.0
+    return formatting.Estimate(float(q[1]) * scale, max(float(se[1]), floor) * scale)
+
+
+def refit_interval_text(column: str, model: str = "refit", unit: str = "") -> str:
+    """The 95 % interval of :func:`refit_text` alone: "lo–hi, ends ± U"."""
+    return formatting.quantiles_parts(*refit_quantiles_with_error(column, model), unit,
+                                      step=1 if column in COUNTS else None)[1]
+
+
 def _refit_sample(column: str, model: str):
     """(values, weights) of ``column`` over the draws (see :func:`refit_quantiles`)."""
     if column in ("beta", "V", "Omega", "St"):
