@@ -443,14 +443,14 @@ def test_trend_bands_carry_the_error_of_their_ends():
     """A trend row's band comes with the bootstrap error of its ends (checks.Band), recorded
     as rounded_quantiles rounds them, and the chapters print the figures' and the trend
     tables' bands with that error, at the digits it supports."""
-    from flexwing.present.scorecard import ends_text
+    from flexwing.base.formatting import ends_text
 
     b = checks.band_95("chord.edges_worse")
     w, y = checks.band_values("chord.edges_worse")
     assert tuple(b) == calibration.rounded_quantiles(y, w, (0.025, 0.975))
     q, e = calibration.quantiles_with_error(y, w, (0.025, 0.975))
     assert b.error == float(np.max(e)) > 0 and b.unrounded == pytest.approx(tuple(q))
-    assert ends_text(0.91892, 1.0529, 0.0152, " m") == "0.92 to 1.05 m (ends ± 0.02 m)"
+    assert ends_text(0.91892, 1.0529, 0.0152, " m") == "0.92 to 1.05 m (ends ± 0.04 m)"  # 2 s
     assert ends_text(0.0, 0.0, 0.0) is None and ends_text(1.0, 2.0, None) is None
     for kind in KINDS:
         s = figures_calibration.band_summary(kind)

@@ -17,7 +17,10 @@ Rules (one place, so every page writes numbers the same way):
   ``mean ± U`` with U = 2 s (about a 95 % interval) rounded *up* to one significant figure,
   and the mean rounded to U's last decimal (:func:`with_uncertainty`): ``0.138 ± 0.003``. These
   are the digits the uncertainty supports; no format spec or ``sig`` can print more. Two such
-  numbers agree (:func:`agree`) when their printed intervals overlap.
+  numbers agree (:func:`agree`) when their printed intervals overlap;
+* the ends of a Monte Carlo interval (a band, a posterior's 95 % interval) print with the same
+  U of their bootstrap error, after them: ``0.6 to 1.5 g (ends ± 0.3 g)`` (:func:`ends_text`),
+  ``1.37 ± 0.03 m (95 % interval 1.3–1.7 m, ends ± 0.3 m)`` (:func:`quantiles_text`).
 
 This module imports nothing from flexwing.
 """
@@ -288,9 +291,8 @@ def agree(a: str, b: str) -> bool:
     """True when two printed texts say the same: equal texts, or texts alike but for numbers
     printed with a half-width U (``mean ± U``, or interval ends followed by ``ends ± U``) whose
     intervals overlap: each such pair differs by at most the sum of the two U's, every other
-    number is equal (a rerun of a chaotic or
-    Monte Carlo estimate moves its last digits by about its standard error; its half-width may
-    print at another decimal)."""
+    number is equal (a rerun of a chaotic or Monte Carlo estimate moves its last digits by
+    about its standard error; its half-width may print at another decimal)."""
     m = agreement(a, b)
     return m is not None and m <= 1.0
 
@@ -315,10 +317,29 @@ def quantiles_parts(q, se, unit: str = "", step: float | None = None) -> tuple[s
     mid = _join(with_uncertainty(med, e_med) if e_med > 0 else f"{med:g}", unit)
     e = max(e_lo, e_hi)
     if e > 0:
-        u = half_width(e)
-        d = max(0, -math.floor(math.log10(u)))
-        return mid, f"{lo:.{d}f}–{hi:.{d}f}{_unit(unit)}, ends ± {u:.{d}f}{_unit(unit)}"
+        lo_t, hi_t, u_t = _ends(lo, hi, e)
+        return mid, f"{lo_t}–{hi_t}{_unit(unit)}, ends ± {u_t}{_unit(unit)}"
     return mid, f"{lo:g}–{hi:g}{_unit(unit)}"
+
+
+def ends_text(lo: float, hi: float, se: float | None, unit: str = "",
+              sep: str = " to ") -> str | None:
+    """A band's ends with their Monte Carlo error ``se`` (a bootstrap standard deviation), as
+    every ± of the book: U = twice the error rounded up to one figure, the ends at its decimal,
+    followed by it: "0.6 to 1.5 g (ends ± 0.3 g)". ``unit`` is appended as given (" m").
+    None when the error is not a positive number (an end every draw gives alike, or a band
+    without an error)."""
+    if se is None or not (se > 0 and math.isfinite(se)):
+        return None
+    lo_t, hi_t, u_t = _ends(lo, hi, se)
+    return f"{lo_t}{sep}{hi_t}{unit} (ends ± {u_t}{unit})"
+
+
+def _ends(lo: float, hi: float, se: float) -> tuple[str, str, str]:
+    """The texts of two ends and their U (:func:`half_width` of ``se``), at U's decimal."""
+    u = half_width(se)
+    d = max(0, -math.floor(math.log10(u)))
+    return f"{lo:.{d}f}", f"{hi:.{d}f}", f"{u:.{d}f}"
 
 
 def _unit(unit: str) -> str:

@@ -12,8 +12,8 @@ import math
 
 import numpy as np
 
+from flexwing.base.formatting import ends_text
 from flexwing.present.figures import QUOTED_STYLE, figure, legend_below
-from flexwing.present.scorecard import ends_text
 from flexwing.studies import calibration as cal
 
 #: The coefficients in words, for axis labels.
@@ -118,7 +118,7 @@ def band_trend_table(kind: str):
     """The trend verdicts of the ``kind`` ("spanwise" or "chordwise") figure under the
     calibrated model's band (:func:`flexwing.registry.checks.band_trends`), as the chapters
     show them: the measure's band with the bootstrap error of its ends, at the digits that
-    error supports (``flexwing.present.scorecard.ends_text``; two decimals for a band every
+    error supports (``flexwing.base.formatting.ends_text``; two decimals for a band every
     draw gives alike)."""
     import pandas as pd
 

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from flexwing.base.formatting import clean_frame, fmt
+from flexwing.base.formatting import clean_frame, ends_text, fmt
 from flexwing.derive import panes
 from flexwing.registry import claims as _claims
 from flexwing.registry.claims import counts_by_kind, counts_by_root, section_words
@@ -531,32 +531,18 @@ def label_docs() -> dict[str, str]:
 
 def predictive_band_text(row_id: str, unit: str = "") -> str | None:
     """A measured number's 95 % predictive interval (``studies.calibration.MEASUREMENT_ROWS``)
-    as printed: its ends at the decimal of their Monte Carlo error (the bootstrap standard
-    deviation over the flown draws, ``calibration.interval_error``, rounded up to one
-    significant digit), followed by that error: "0.6 to 1.5 g (ends ± 0.2 g)". The recorded
-    ends (the scorecard's pi95 columns) keep only the digits twice the error supports; for
-    ``s_span.a_approx_g`` (0.63 to 1.50 g, ends ± 0.15 g) that is none, and "1 to 2" alone
-    would read as an acceleration of 1 to 2 g. None for any other row."""
+    as printed (:func:`flexwing.base.formatting.ends_text`): its ends at the decimal of U, twice
+    their Monte Carlo error (the bootstrap standard deviation over the flown draws,
+    ``calibration.interval_error``) rounded up to one figure, followed by it: "0.6 to 1.5 g
+    (ends ± 0.3 g)". The recorded ends (the scorecard's pi95 columns) keep only the digits twice
+    the error supports; for ``s_span.a_approx_g`` (0.63 to 1.50 g, error 0.15 g) that is none,
+    and "1 to 2" alone would read as an acceleration of 1 to 2 g. None for any other row."""
     from flexwing.studies import calibration as cal
 
     if row_id not in cal.MEASUREMENT_ROWS:
         return None
     lo, hi = cal.predictive_interval(row_id)
     return ends_text(lo, hi, cal.interval_error(row_id), unit)
-
-
-def ends_text(lo: float, hi: float, err: float | None, unit: str = "",
-              sep: str = " to ") -> str | None:
-    """A band's ends as printed with their bootstrap error ``err``: at the decimal of the
-    error rounded up to one significant digit, followed by it: "0.6 to 1.5 g (ends ± 0.2 g)".
-    None when the error is not a positive number (an end every draw gives alike, or a band
-    without an error)."""
-    if err is None or not (err > 0 and math.isfinite(err)):
-        return None
-    d = -math.floor(math.log10(err))
-    e = math.ceil(round(err * 10**d, 9)) / 10**d  # one significant digit, rounded up
-    d = max(0, -math.floor(math.log10(e)))  # 0.95 rounds up to 1
-    return f"{lo:.{d}f}{sep}{hi:.{d}f}{unit} (ends ± {e:.{d}f}{unit})"
 
 
 def band_words(row) -> str:
