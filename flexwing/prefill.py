@@ -114,7 +114,7 @@ def main(argv=None) -> int:
         #    them in two processes at once was slower, each compiling the shared functions
         #    again) while the long one-core studies run beside them
         long = [pool.submit(_run, t) for t in tasks if _kind(t) == "long"]
-        t = models.warm_up()
+        models.warm_up()
         dop853.warm_up([m.module for m in models.FLIGHT.values()])  # and their integrators
         t = time.perf_counter() - t_all
         release.release_height()

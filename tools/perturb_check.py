@@ -142,7 +142,7 @@ def agree(where: str, a: str, b: str) -> bool:
     from flexwing.base.formatting import agreement
 
     m = agreement(a, b)
-    if m is not None and 0 < m <= 1 or (m == 0 and str(a) != str(b)):
+    if m is not None and m <= 1 and str(a) != str(b):
         CLOSE.append((m, where, str(a), str(b)))
     return m is not None and m <= 1
 

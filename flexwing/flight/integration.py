@@ -151,18 +151,28 @@ def integrate(rhs, y0, p, *, H, t_max=30.0, rtol=RTOL, atol=1e-10, dt_out=DT_OUT
                                            SPEED_LIMIT, RATE_LIMIT)
     if status:
         _gave_up(status, t_s, y_s)
-    advance = _dop853_advance(flight_grid, p)
+    landing = _grid_landing(_dop853_advance(flight_grid, p), ts, ys, 0.0, H, rtol, atol)
+    if landing is None:
+        return ts, ys, False
+    k, t_land, y_land = landing
+    return np.append(ts[:k], t_land), np.vstack([ys[:k], y_land]), True
+
+
+def _grid_landing(advance, ts, ys, t0, H, rtol, atol):
+    """The events on a stretch of grid ``ts`` (from ``t0``): the states up to the first point
+    below the ground are checked (a hinge fold or a state out of the physical range raises,
+    located by ``advance``); returns (k, t, y) of the landing between points k - 1 and k, or
+    None when no point is below the ground."""
     below = np.nonzero(ys[1:, 1] <= -H)[0]
     n = below[0] + 2 if below.size else len(ts)  # rows up to the first one below ground
-    k_fold = _check_state(ts[:n], ys[:n], 0.0)
+    k_fold = _check_state(ts[:n], ys[:n], t0)
     if k_fold is not None:
         _raise_fold(advance, ts, ys, k_fold, rtol, atol)
     if not below.size:
-        return ts, ys, False
+        return None
     k = below[0] + 1
-    t_land, y_land = _locate_event(advance, ts[k - 1], ys[k - 1], ts[k], ys[k], _landing(H),
-                                   rtol, atol)
-    return np.append(ts[:k], t_land), np.vstack([ys[:k], y_land]), True
+    return (k, *_locate_event(advance, ts[k - 1], ys[k - 1], ts[k], ys[k], _landing(H),
+                              rtol, atol))
 
 
 def _gave_up(status, t, y):
@@ -207,15 +217,9 @@ def _integrate_lsoda(rhs, y0, p, H, t_max, rtol, atol, dt_out, chunk=1.0):
         ys = _odeint(rhs, y, ts[:n_first], p, rtol, atol)
         if n_first < len(ts) and not np.any(ys[1:, 1] <= -H):  # guessed short: the whole chunk
             ys = _odeint(rhs, y, ts, p, rtol, atol)
-        below = np.nonzero(ys[1:, 1] <= -H)[0]
-        n = below[0] + 2 if below.size else len(ts)  # rows up to the first one below ground
-        k_fold = _check_state(ts[:n], ys[:n], t0)
-        if k_fold is not None:
-            _raise_fold(advance, ts, ys, k_fold, rtol, atol)
-        if below.size:
-            k = below[0] + 1
-            t_land, y_land = _locate_event(advance, ts[k - 1], ys[k - 1], ts[k], ys[k],
-                                           _landing(H), rtol, atol)
+        landing = _grid_landing(advance, ts, ys, t0, H, rtol, atol)
+        if landing is not None:
+            k, t_land, y_land = landing
             ts_all.append(np.append(ts[1:k], t_land))
             ys_all.append(np.vstack([ys[1:k], y_land]))
             return np.concatenate(ts_all), np.vstack(ys_all), True

@@ -227,15 +227,14 @@ def transient_comparison() -> pd.DataFrame:
     r""":math:`\tau_0` and the slope of the chordwise transients (fit max(:math:`\tau_0`, k I*)):
     the paper's model with the paper's coefficients (the book's sweep), the calibrated paper's model
     and the refit (posterior median and 95 % interval over their draws, printed with their Monte
-    Carlo error, :func:`flexwing.base.formatting.quantiles_parts`), and the scaling laws."""
+    Carlo error, :func:`refit_parts`), and the scaling laws."""
     tau_lin = scaling.evaluate(scaling.derive_tau_linear().result)
     slope_ang = scaling.evaluate(scaling.derive_tau_angular().result, **{"I^*": 1.0})
     fit = transient_fit(chordwise_all())
     rows = [{"model": "paper's model, paper's coefficients", "tau_0 (s)": fit["tau_0"],
              "tau_0 95 %": "—", "slope (s per unit I*)": fit["k"], "slope 95 %": "—"}]
     for label, m in OOS_MODELS.items():
-        t0 = formatting.quantiles_parts(*refit_quantiles_with_error("tau_0", m))
-        k = formatting.quantiles_parts(*refit_quantiles_with_error("slope", m))
+        t0, k = refit_parts("tau_0", m), refit_parts("slope", m)
         rows.append({"model": label, "tau_0 (s)": t0[0], "tau_0 95 %": t0[1],
                      "slope (s per unit I*)": k[0], "slope 95 %": k[1]})
     rows.append({"model": "scaling laws", "tau_0 (s)": tau_lin, "tau_0 95 %": "—",
@@ -264,12 +263,24 @@ def refit_quantiles_with_error(column: str, model: str = "refit") -> tuple:
 COUNTS = ("tumbling",)
 
 
+def _step(column: str) -> int | None:
+    """The resolution a column is printed at: 1 for a count of :data:`COUNTS`, else none."""
+    return 1 if column in COUNTS else None
+
+
 def refit_text(column: str, model: str = "refit", unit: str = "") -> str:
     """:func:`refit_quantiles_with_error` as printed: "median ± U (95 % interval lo–hi, ends ±
     U)" (:func:`flexwing.base.formatting.quantiles_text`; a count of :data:`COUNTS` to whole
     numbers)."""
     return formatting.quantiles_text(*refit_quantiles_with_error(column, model), unit,
-                                     step=1 if column in COUNTS else None)
+                                     step=_step(column))
+
+
+def refit_parts(column: str, model: str = "refit", unit: str = "") -> tuple[str, str]:
+    """The (median, interval) texts of :func:`refit_text`
+    (:func:`flexwing.base.formatting.quantiles_parts`)."""
+    return formatting.quantiles_parts(*refit_quantiles_with_error(column, model), unit,
+                                      step=_step(column))
 
 
 def refit_estimate(column: str, model: str = "refit", scale: float = 1.0) -> formatting.Estimate:
@@ -278,14 +289,13 @@ def refit_estimate(column: str, model: str = "refit", scale: float = 1.0) -> for
     registry's rows print (``median ± U``) and compare by its interval (a count of
     :data:`COUNTS` at a resolution of 1, as :func:`refit_text` prints it)."""
     q, se = refit_quantiles_with_error(column, model)
-    floor = 1 / formatting.COVERAGE if column in COUNTS else 0.0
+    floor = (_step(column) or 0) / formatting.COVERAGE
     return formatting.Estimate(float(q[1]) * scale, max(float(se[1]), floor) * scale)
 
 
 def refit_interval_text(column: str, model: str = "refit", unit: str = "") -> str:
     """The 95 % interval of :func:`refit_text` alone: "lo–hi, ends ± U"."""
-    return formatting.quantiles_parts(*refit_quantiles_with_error(column, model), unit,
-                                      step=1 if column in COUNTS else None)[1]
+    return refit_parts(column, model, unit)[1]
 
 
 def _refit_sample(column: str, model: str):
